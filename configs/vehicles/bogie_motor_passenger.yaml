@@ -2,7 +2,8 @@
 # frame's mass and inertias after the Manchester benchmark vehicle 1 (Iwnicki 1998); the
 # wheelbase 2.5 m and the 1500 kg wheelsets (vila2008-sized) are assumptions. The carbody
 # share makes the 16 t axle load of passenger.yaml: 2 × 160 kN − (2615 + 2 × 1500) kg · g
-# = 264.9 kN. Drives as passenger_motor.yaml (assumed typical EMU values).
+# = 264.9 kN. Drives as passenger_motor.yaml (assumed typical EMU values). The secondary
+# suspension (air springs, per side) is an assumed typical passenger value, used by a pass only.
 name: bogie_motor_passenger
 kind: bogie
 source: "Iwnicki (1998) Manchester benchmark vehicle 1 (frame, primary suspension); drives assumed"
@@ -25,3 +26,9 @@ box_half_span_m: 1.0
 wheel_half_span_m: 0.75
 carbody_load_n: 264916
 pivot_height_m: 0.9
+secondary_suspension:
+  vertical: {stiffness_n_m: 4.0e5, damping_ns_m: 2.0e4}
+  lateral: {stiffness_n_m: 1.5e5, damping_ns_m: 2.0e4}
+  longitudinal: {stiffness_n_m: 1.5e5, damping_ns_m: 2.0e4}
+  half_span_m: 1.0
+  height_m: 0.9

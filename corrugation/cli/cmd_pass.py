@@ -34,7 +34,7 @@ def run(args) -> int:
     from ..io.pass_outputs import loss_of_contact_warning
     from ..io.schema_scenario import load_scenario
     from ..study.scenario import ScenarioModels, filtered_roughness
-    from ..study.single_pass import run_scenario_pass
+    from ..study.single_pass import merged_result, run_scenario_pass
 
     if not math.isfinite(args.amplify):
         raise CorrugationError(f"--amplify {args.amplify}: expected a finite number")
@@ -52,8 +52,10 @@ def run(args) -> int:
     rough = filtered_roughness(
         models.initial_roughness(), models.run_range(system.speed_m_s), models.patch_filter_gain(system)
     )
+    n_ws = getattr(system, "n_wheelsets", 1)
+    group = f"{n_ws} wheelsets of " if n_ws > 1 else ""
     print(
-        f"scenario {sc.schema.name!r}: {system.wheelset.ws.n_modes} wheelset modes, "
+        f"scenario {sc.schema.name!r}: {group}{system.wheelset.ws.n_modes} wheelset modes, "
         f"{system.track.tm.n_modes} track modes, built in {time.perf_counter() - t0:.1f} s"
     )
     done = run_scenario_pass(
@@ -67,7 +69,7 @@ def run(args) -> int:
         amplify=args.amplify,
         progress=not args.quiet,
     )
-    result = done.result
+    result = merged_result(done.result)
     e = result.info.extra
     rt = result.info.duration_s / max(e["stepping_time_s"], 1e-12)
     n = result.normal_force_n

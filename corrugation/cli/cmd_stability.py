@@ -64,6 +64,11 @@ def _build(path: str, overrides: list[str]):
 
     sc = schema_scenario.load_scenario(path, overrides)
     models = ScenarioModels.build(sc)
+    if models.consist is not None:
+        raise CorrugationError(
+            f"{path}: stability linearises one wheelset's pass; the vehicle is a {models.window_kind()} "
+            "(use a one-wheelset vehicle file)"
+        )
     system, x0 = models.pass_system()
     return system, models.initial_roughness(), x0, sc.schema.name
 

@@ -8,8 +8,11 @@
 ``discretise``     exact per-mode step propagators (first-order hold)
 ``checks``         does the time step resolve the model (contact resonance, modes)?
 ``steady``         steady state with the track frozen at one position
-``kernel``         compiled (numba) stepping kernel and its argument tuples
-``run``            one pass: steady start, kernel chunks, observers → ``PassResult``
+``kernel``         compiled (numba) pieces of the kernel: contact law step, small solve
+``kernel_multi``   the stepping kernel (numba): W ≥ 1 wheelsets, shared track, frames
+``vehicle_system`` several wheelsets on one track, their offsets, bogie frames
+``run``            one pass of one wheelset: steady start, kernel chunks → ``PassResult``
+``run_multi``      a pass of several wheelsets: joint steady state, merged results
 ``result``         ``PassResult``, ``PassInfo``, ``WheelsetGeometry``, observer protocol
 ``reference``      the same equations as one ODE for ``solve_ivp`` (test reference)
 ``linearise``      casadi Jacobian at the steady state, eigenvalues, participation

@@ -22,8 +22,13 @@ prescribed creepage; ``force`` — each wheel's longitudinal force is half the p
 Per contact c the wheelset outputs are the surface displacement u = Φ_c q and the material
 velocity perturbation v = Φ_c q̇ + Ω 𝒟Φ_c q at the fixed spatial contact point.
 
-Track: real modes (vertical and lateral), η̈ + 2ζω η̇ + ω² η = −Σ_c s(x_c)ᵀ f_c, with the
-shapes on each element stored as cubic polynomial coefficients for the moving point.
+Track: real modes (vertical and lateral), η̈ + D η̇ + Ω² η = −Σ_c s(x_c)ᵀ f_c with the full modal
+damping matrix D = Φᵀ C Φ (the pads' and ballast's dampers are local, so D is far from diagonal:
+keeping only its diagonal errs by 5–20 % on the point receptance and 15–50 % on the transfer
+between two wheels, ``tests/track/test_transfer_timedomain.py``). The kernel steps each
+direction in its complex first-order modes z (``TrackDirection``): ż = λ z + β(x)ᵀ g, the rail
+displacement u(x) = Re Σ γ_u(x) z and velocity Re Σ γ_v(x) z, with β, γ cubic in the element
+coordinate like the shapes (stored as polynomial coefficients per element).
 """
 
 from __future__ import annotations
@@ -76,10 +81,42 @@ class WheelsetPart:
 
 
 @dataclass
+class TrackDirection:
+    """Complex first-order modes of one direction's modal track, state [η; η̇] (2n) ≈ Re(Vw z).
+
+    ``lam`` (n_h,) eigenvalues (one of each conjugate pair, and the real ones); ``Vw`` (2n, n_h)
+    their eigenvectors with the pair weight 2 (``discretise.conjugate_half``); ``Vinv`` (n_h, 2n)
+    the matching rows of V⁻¹ (z = Vinv [η; η̇]); per rail and element the cubic coefficients
+    (2, n_elem, 4, n_h) of the modal input β(x) = Vinv[:, n:] s(x) of a unit force (g = −s F ⇒
+    ż = λ z − β F) and of the displacement γ_u = sᵀ Vw[:n] and velocity γ_v = sᵀ Vw[n:] outputs."""
+
+    lam: np.ndarray
+    Vw: np.ndarray
+    Vinv: np.ndarray
+    beta: np.ndarray
+    gam_u: np.ndarray
+    gam_v: np.ndarray
+
+    @property
+    def n_states(self) -> int:
+        return len(self.lam)
+
+    def modal_state(self, eta: np.ndarray, eta_dot: np.ndarray) -> np.ndarray:
+        """z (n_h,) of the real modal state [η; η̇]."""
+        return self.Vinv @ np.concatenate([eta, eta_dot])
+
+    def real_state(self, z: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(η, η̇) of z (along the last axis)."""
+        x = np.real(np.asarray(z) @ self.Vw.T)
+        n = self.Vw.shape[0] // 2
+        return x[..., :n], x[..., n:]
+
+
+@dataclass
 class TrackPart:
     tm: TrackModalModel
     omega: np.ndarray  # (n_t,)
-    zeta: np.ndarray  # (n_t,)
+    zeta: np.ndarray  # (n_t,) diagonal damping ratios (D_ii / 2ω_i)
     idx_z: np.ndarray  # vertical modes
     idx_y: np.ndarray  # lateral modes
     node_x: np.ndarray  # (n_nodes,)
@@ -87,6 +124,10 @@ class TrackPart:
     coef_y: np.ndarray  # (2 rails, n_elem, 4, n_y)
     res_x: np.ndarray  # (n_r,) grid of the static correction
     res_z: np.ndarray  # (2, n_r) residual vertical flexibility [m/N] at the contact
+    D_z: np.ndarray = None  # (n_z, n_z) modal damping matrix of the vertical modes [1/s]
+    D_y: np.ndarray = None  # (n_y, n_y) lateral
+    cz: TrackDirection = None  # complex modes of the vertical direction (what the kernel steps)
+    cy: TrackDirection = None
 
 
 @dataclass
@@ -250,7 +291,43 @@ def _cubic_coefficients(tm: TrackModalModel, rail: str, direction: str, modes: n
     return np.einsum("pk,ekm->epm", vand_inv, vals)
 
 
-def build_track_part(tm: TrackModalModel, rails, x_range, static_correction: bool, lateral: bool) -> TrackPart:
+def _track_direction(omega: np.ndarray, D: np.ndarray, coef: np.ndarray) -> TrackDirection:
+    """Complex modes of η̈ + D η̇ + diag(ω²) η = g and their per-element input/output coefficients."""
+    from .discretise import conjugate_half
+
+    n = len(omega)
+    A = np.zeros((2 * n, 2 * n))
+    A[:n, n:] = np.eye(n)
+    A[n:, :n] = -np.diag(omega**2)
+    A[n:, n:] = -D
+    if n == 0:
+        e = np.zeros((2, coef.shape[1], 4, 0), complex)
+        return TrackDirection(np.zeros(0, complex), np.zeros((0, 0), complex), np.zeros((0, 0), complex), e, e, e)
+    lam, V = sla.eig(A)
+    Vinv = np.linalg.inv(V)
+    # ‖V‖‖V⁻¹‖ (Frobenius) bounds the condition number from above at the cost of the inverse
+    cond = np.linalg.norm(V) * np.linalg.norm(Vinv)
+    if not np.isfinite(cond) or cond > 1e10:
+        raise ModelError(f"track modal damping gives (nearly) defective modes (eigenvector condition {cond:.3g})")
+    keep, weight = conjugate_half(lam)
+    Vw = V[:, keep] * weight[None, :]
+    Vi = Vinv[keep]
+    flat = coef.reshape(-1, n)  # (rails · elements · 4, n): one matrix product per coefficient set
+    shape = coef.shape[:3] + (len(keep),)
+    beta = (flat @ Vi[:, n:].T).reshape(shape)
+    gam_u = (flat @ Vw[:n]).reshape(shape)
+    gam_v = (flat @ Vw[n:]).reshape(shape)
+    c = np.ascontiguousarray
+    return TrackDirection(lam[keep], Vw, Vi, c(beta), c(gam_u), c(gam_v))
+
+
+def build_track_part(
+    tm: TrackModalModel, rails, x_range, static_correction: bool, lateral: bool, damping: str = "full"
+) -> TrackPart:
+    """``damping``: ``full`` (the modal damping matrix) or ``diagonal`` (its diagonal only, the
+    classical modal-damping approximation, kept to measure what it costs)."""
+    if damping not in ("full", "diagonal"):
+        raise ModelError(f"track damping {damping!r}: expected 'full' or 'diagonal'")
     omega = np.sqrt(np.maximum(tm.omega2, 0.0))
     idx_z = np.flatnonzero(tm.mode_direction == "z")
     idx_y = np.flatnonzero(tm.mode_direction == "y") if lateral else np.zeros(0, dtype=int)
@@ -260,17 +337,25 @@ def build_track_part(tm: TrackModalModel, rails, x_range, static_correction: boo
         if len(idx_y)
         else np.zeros((2, len(tm.fe.node_x_m) - 1, 4, 0))
     )
-    # static correction (residual flexibility of the truncated modes) on a grid over the run
+    # static correction (residual flexibility of the truncated modes) on a grid over the run: 8
+    # points per element (it is a degree-6 polynomial in each element; 2 per element erred by 4 %)
     lo, hi = x_range
-    spacing = tm.fe.params.sleeper.spacing_m
-    res_x = np.linspace(lo, hi, max(2, int(np.ceil((hi - lo) / spacing * 12)) + 1))
+    nodes = tm.fe.node_x_m
+    dx = float(np.min(np.diff(nodes))) / 8.0
+    start = nodes[max(int(np.searchsorted(nodes, lo)) - 1, 0)]
+    res_x = start + dx * np.arange(int(np.ceil((hi - start) / dx)) + 2)
     res_z = np.zeros((2, len(res_x)))
     if static_correction:
         for i, rail in enumerate(rails):
-            res_z[i] = [tm.static_residual(x, [x], rail, rail, "z")[0] for x in res_x]
+            res_z[i] = tm.point_residuals(np.minimum(res_x, nodes[-1]), rail, "z")
+    D = tm.damping_matrix if damping == "full" else np.diag(np.diag(tm.damping_matrix))
+    D_z, D_y = D[np.ix_(idx_z, idx_z)], D[np.ix_(idx_y, idx_y)]
+    cz = _track_direction(omega[idx_z], D_z, coef_z)
+    cy = _track_direction(omega[idx_y], D_y, coef_y)
     return TrackPart(
-        tm, omega, tm.damping_ratio.copy(), idx_z, idx_y, tm.fe.node_x_m.copy(), coef_z, coef_y, res_x, res_z
-    )
+        tm, omega, tm.damping_ratio.copy(), idx_z, idx_y, tm.fe.node_x_m.copy(), coef_z, coef_y, res_x, res_z,
+        D_z, D_y, cz, cy,
+    )  # fmt: skip
 
 
 # ----------------------------------------------------------------------------- contact
@@ -329,7 +414,7 @@ def build_coupled(
         raise ModelError(f"operating.speed_m_s = {op.speed_m_s}: the pass needs a positive rolling speed")
     names, rails = assign_rails(ws)
     wpart = build_wheelset_part(ws, names, vehicle, op, settings)
-    tpart = build_track_part(tm, rails, x_range, settings.static_correction, settings.lateral)
+    tpart = build_track_part(tm, rails, x_range, settings.static_correction, settings.lateral, settings.track_damping)
     pts = np.array([wpart.ws.contact_points[n].xyz for n in names])
     r = float(np.mean([wpart.ws.contact_points[n].r for n in names]))
     cpart = build_contact_part(contact_models, names, rails, pts, op.speed_m_s, r)

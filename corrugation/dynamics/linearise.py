@@ -170,12 +170,11 @@ def _rhs_expr(system: CoupledSystem, x_m: float, roughness_at_x, u, op: Operatin
                 F[3 * c], F[3 * c + 1], _ = CA.contact_forces_at(k, inputs[c][0], *uo)
     Fv = ca.vertcat(*F)
     dX = ca.mtimes(ca.DM(w.A), X) + ca.mtimes(ca.DM(w.B), Fv) + ca.DM(op.b0)
-    om_z, ze_z = tp.omega[tp.idx_z], tp.zeta[tp.idx_z]
-    om_y, ze_y = tp.omega[tp.idx_y], tp.zeta[tp.idx_y]
+    om_z, om_y = tp.omega[tp.idx_z], tp.omega[tp.idx_y]
     gz = -ca.mtimes(ca.DM(sz.T), ca.vertcat(F[2], F[5]))
     gy = -ca.mtimes(ca.DM(sy.T), ca.vertcat(F[1], F[4]))
-    az = gz - ca.DM(2 * ze_z * om_z) * vz - ca.DM(om_z**2) * ez
-    ay = gy - ca.DM(2 * ze_y * om_y) * vy - ca.DM(om_y**2) * ey
+    az = gz - ca.mtimes(ca.DM(tp.D_z), vz) - ca.DM(om_z**2) * ez
+    ay = gy - ca.mtimes(ca.DM(tp.D_y), vy) - ca.DM(om_y**2) * ey
     dlag = []
     for c in range(2):
         tau = CA.contact_lag_time(cp.consts[c], F[3 * c + 2])

@@ -105,6 +105,8 @@ class PassSettings:
     nominal geometry), ``"nonhertz_fast"`` (Kik–Piotrowski on the nominal gap plus the rail
     roughness the pass saw, ``wear.local_kp``) or ``"exact"`` (Kalker's exact transient rolling
     contact, normal and tangential, on that gap, ``wear.local_exact``; slow, for short passes).
+    ``track_damping``: ``"full"`` (the track's modal damping matrix, stepped in complex modes) or
+    ``"diagonal"`` (its diagonal only, the classical modal-damping approximation).
     """
 
     dt_s: float = 2.0e-5
@@ -119,3 +121,4 @@ class PassSettings:
     wear_model: str = "resultant"
     wear_strips: int = 15
     local_normal: str = "hertz"
+    track_damping: str = "full"

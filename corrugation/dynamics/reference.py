@@ -51,8 +51,8 @@ class ReferenceODE:
         w, tp = system.wheelset, system.track
         self.m = len(w.lam)
         self.nz, self.ny = len(tp.idx_z), len(tp.idx_y)
-        self.om_z, self.ze_z = tp.omega[tp.idx_z], tp.zeta[tp.idx_z]
-        self.om_y, self.ze_y = tp.omega[tp.idx_y], tp.zeta[tp.idx_y]
+        self.om_z, self.D_z = tp.omega[tp.idx_z], tp.D_z
+        self.om_y, self.D_y = tp.omega[tp.idx_y], tp.D_y
         self.n_evals = 0
         # the operating point: springs centred on the steady state at x0, its angle of attack
         self.steady = steady_state(system, x0, roughness_at(roughness, x0))
@@ -121,8 +121,8 @@ class ReferenceODE:
         dX = w.A @ X + w.B @ F + self.b0
         gz = -(sz.T @ F[[2, 5]])
         gy = -(sy.T @ F[[1, 4]])
-        az = gz - 2 * self.ze_z * self.om_z * vz - self.om_z**2 * ez
-        ay = gy - 2 * self.ze_y * self.om_y * vy - self.om_y**2 * ey
+        az = gz - self.D_z @ vz - self.om_z**2 * ez
+        ay = gy - self.D_y @ vy - self.om_y**2 * ey
         dlag = np.zeros(4)
         for c in range(2):
             tau = contact_lag_time(cp.consts[c], F[3 * c + 2])

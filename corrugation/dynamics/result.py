@@ -22,6 +22,8 @@ class ContactInfo:
     name: str  # wheel contact point name (e.g. "left")
     rail: str  # rail it runs on ("left" / "right")
     wheel_point_m: tuple  # (x, y, z) spatial point of the wheel surface in wheelset axes [m]
+    wheelset: str = ""  # the wheelset it belongs to ("ws1" …; "" for a single-wheelset pass)
+    offset_m: float = 0.0  # distance behind the leading wheelset: this contact is at x_m − offset_m
 
 
 @dataclass(frozen=True)

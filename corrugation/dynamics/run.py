@@ -3,14 +3,13 @@ notify observers between chunks, and return a :class:`PassResult`.
 
 ``run_pass`` is a function of (system, roughness, wear law): it does not change ``system``
 (the steady state's spring offsets and angle of attack are this pass's own), and observers
-only watch. The step propagators, which depend on the system and the step only, are memoised
-per (system, step) outside the system (see :func:`discrete_system`).
+only watch. The stepping is ``kernel_multi``'s (one wheelset under a fixed frame,
+``run_multi``), whose step propagators are memoised per (system, step) outside the system.
 """
 
 from __future__ import annotations
 
 import time
-import weakref
 
 import numpy as np
 
@@ -19,10 +18,10 @@ from ..roughness_profile import RoughnessProfile
 from . import kernel
 from .assembly import CoupledSystem
 from .checks import check_time_step
-from .contact_law import FIT, N_FILTERED, N_POLES
-from .discretise import conjugate_half, track_discrete, wheelset_discrete
+from .contact_law import N_FILTERED
+from .discretise import conjugate_half
 from .result import ContactInfo, PassInfo, PassResult
-from .steady import contact_quantities, steady_state
+from .steady import contact_quantities
 
 #: kernel status codes (kernel module docstring) → reason
 STATUS = {
@@ -96,84 +95,58 @@ def pass_info(system: CoupledSystem, n_steps: int, x0: float, scenario: str = ""
 
 
 class PassStepper:
-    """Owns the discretised system and its state; ``advance(n)`` steps the kernel.
+    """The discretised system and its state; ``advance(n)`` steps the kernel (``kernel_multi``
+    with one wheelset under a fixed frame).
 
     Samples of every ``sample_every``-th step accumulate in ``out`` (:class:`kernel.Samples`,
-    preallocated for the whole pass); the full state (wheelset modal Z, track Sz/Sy, forces F)
-    is readable between calls (used by tests and analyses)."""
+    preallocated for the whole pass); the state (wheelset modal ``Z``, forces ``F``, the track by
+    :meth:`track_state`) is readable between calls (used by tests and analyses)."""
 
     def __init__(self, system: CoupledSystem, roughness: RoughnessProfile, x0: float, n_steps: int):
-        st = system.settings
+        from .run_multi import VehiclePassStepper
+        from .vehicle_system import single_wheelset
+
         self.system, self.roughness, self.x0 = system, roughness, x0
-        self.h, self.V = st.dt_s, system.speed_m_s
-        self.sample_every = st.sample_every
+        self.h, self.V = system.settings.dt_s, system.speed_m_s
+        self.sample_every = system.settings.sample_every
         self.n_steps = n_steps
-        w, tp = system.wheelset, system.track
-        self.steady = steady_state(system, x0, roughness_at(roughness, x0))
-        self.b0 = steady_loads(system, self.steady)
-        self.E, self.P1, self.P2, self.Bt, self.Cw, self.Sw, self.Tz, self.Ty = discrete_system(system, self.h)
-        keep, _ = conjugate_half(w.lam)
-        self.b0t = (w.Vinv @ self.b0).astype(complex)[keep]  # depends on this pass's steady state
-        self.Z = (w.Vinv @ self.steady.X).astype(complex)[keep]
-        self.Sz = np.ascontiguousarray(self.steady.eta[tp.idx_z].T)
-        self.Sy = np.ascontiguousarray(self.steady.eta[tp.idx_y].T)
-        self.F = self.steady.F.copy()
-        self.F_prev = self.steady.F.copy()
-        self.fss = self.steady.F.copy()
-        n_samples = n_steps // self.sample_every
-        m = len(self.E)
+        self._multi = VehiclePassStepper(single_wheelset(system), roughness, x0, n_steps)
+        self.steady = self._multi.steady[0]
+        mo = self._multi.out
+        m = len(conjugate_half(system.wheelset.lam)[0])
+        n_out = system.wheelset.C.shape[0]
         self.out = kernel.Samples(
-            t=np.zeros(n_samples),
-            x=np.zeros(n_samples),
-            F=np.zeros((n_samples, 6)),
-            aux=np.zeros((n_samples, 6)),
-            creep=np.zeros((n_samples, 2, 3)),
-            uw=np.zeros((n_samples, 2, 3)),
-            ur=np.zeros((n_samples, 2, 3)),
-            rough=np.zeros((n_samples, 2)),
-            Z=np.zeros((n_samples, m), dtype=complex),
-            w=np.zeros((n_samples, self.Cw.shape[0])),
+            mo.t, mo.x, mo.F, mo.aux, mo.creep, mo.uw, mo.ur, mo.rough, mo.Z[:, 0, :m], mo.w[:, 0, :n_out]
         )
-        self.f_limit = 1e3 * max(system.vehicle.axle_load_n / 2, 1.0)
-        self.rough_vals = np.ascontiguousarray(roughness.values_m)
-        self.n_iter = np.zeros(1, dtype=np.int64)
-        self.uf = filter_inputs(system, self.steady, roughness_at(roughness, x0))
-        self.xf = np.ascontiguousarray(np.repeat(self.uf[:, :, None], N_POLES, axis=2))
-        self.done = 0
-        self.sampled = 0
+        self.Z = self._multi.Z[0, :m]
+        self.F = self._multi.F
+        self.n_iter = self._multi.n_iter
+
+    @property
+    def done(self) -> int:
+        return self._multi.done
+
+    @property
+    def f_limit(self) -> float:
+        """Force [N] beyond which the pass stops (status 3)."""
+        return self._multi.f_limit
+
+    @f_limit.setter
+    def f_limit(self, value: float) -> None:
+        self._multi.f_limit = float(value)
+
+    @property
+    def sampled(self) -> int:
+        return self._multi.sampled
+
+    def track_state(self, direction: str = "z") -> tuple[np.ndarray, np.ndarray]:
+        """Real modal track state (η, η̇) of the vertical (``z``) or lateral (``y``) modes now."""
+        return self._multi.track_state(direction)
 
     def advance(self, k: int) -> int:
         """Step ``k`` times (k a multiple of sample_every except at the end); returns the number
         of new samples. Raises IntegrationError with the reason if the kernel stops."""
-        tp, cp = self.system.track, self.system.contact
-        views = kernel.Samples(*(arr[self.sampled :] for arr in self.out))
-        status, reached = kernel.run(
-            k,
-            self.sample_every,
-            self.h,
-            self.V,
-            self.x0,
-            self.done * self.h,
-            kernel.WheelsetArrays(self.E, self.P1, self.P2, self.Bt, self.b0t, self.Cw, self.Sw),
-            kernel.TrackArrays(
-                self.Tz, self.Ty, tp.node_x, tp.coef_z, tp.coef_y, tp.res_x[0], tp.res_x[1] - tp.res_x[0], tp.res_z
-            ),
-            kernel.ContactArrays(cp.consts, self.steady.eta0, self.f_limit, FIT),
-            kernel.RoughnessArrays(self.roughness.s0_m, self.roughness.ds_m, self.rough_vals),
-            kernel.KernelState(self.Z, self.Sz, self.Sy, self.F, self.F_prev, self.fss, self.n_iter, self.xf, self.uf),
-            views,
-        )
-        if status != 0:
-            t_fail = (self.done + reached + 1) * self.h
-            raise IntegrationError(
-                f"pass stopped at t = {t_fail:.6g} s (x = {self.x0 + self.V * t_fail:.4f} m): {STATUS[status]}. "
-                f"Time step {self.h:g} s; check the roughness (loss of contact is allowed, a jump of several mm "
-                f"or a non-finite value is not), the contact stiffness and pass.dt_s."
-            )
-        new = (self.done + k) // self.sample_every - self.done // self.sample_every
-        self.done += k
-        self.sampled += new
-        return new
+        return self._multi.advance(k)
 
     def wheelset_state(self) -> np.ndarray:
         """Real wheelset state X = [q_{-s}, q̇] at the current step."""
@@ -248,44 +221,6 @@ def run_pass_stepped(
     for ob in observers:
         ob.on_end(result)
     return result, stepper
-
-
-#: id(system) → {h: propagators}; an entry is dropped when its system is garbage collected
-_PROPAGATORS: dict[int, dict] = {}
-
-
-def discrete_system(system: CoupledSystem, h: float):
-    """Step propagators of the linear parts at step h, computed once per (system, h): they do not
-    depend on the roughness or the steady state, and a growth study steps the same system in
-    every update. Memoised outside ``system`` (keyed by its identity, released with it)."""
-    key = id(system)
-    cache = _PROPAGATORS.get(key)
-    if cache is None:
-        cache = _PROPAGATORS[key] = {}
-        weakref.finalize(system, _PROPAGATORS.pop, key, None)
-    if h not in cache:
-        w, tp = system.wheelset, system.track
-        E, P1, P2, Bt, _, Cw, Sw = wheelset_discrete(w, h)
-        tE, tG1, tG2 = track_discrete(tp.omega, tp.zeta, h)
-        Tz, Ty = (_soa(tE, tG1, tG2, idx) for idx in (tp.idx_z, tp.idx_y))
-        cache[h] = (E, P1, P2, Bt, Cw, Sw, Tz, Ty)
-    return cache[h]
-
-
-def _soa(tE, tG1, tG2, idx) -> np.ndarray:
-    """Track propagator of the modes ``idx`` as rows [E00, E01, E10, E11, G1d−G2d, G1v−G2v, G2d, G2v]."""
-    e, g1, g2 = tE[idx], tG1[idx], tG2[idx]
-    rows = [
-        e[:, 0, 0],
-        e[:, 0, 1],
-        e[:, 1, 0],
-        e[:, 1, 1],
-        g1[:, 0] - g2[:, 0],
-        g1[:, 1] - g2[:, 1],
-        g2[:, 0],
-        g2[:, 1],
-    ]
-    return np.ascontiguousarray(np.array(rows).reshape(8, len(idx)))
 
 
 def _progress(total: int, enabled: bool):

@@ -87,7 +87,12 @@ def frictionless(system: CoupledSystem) -> bool:
     return bool(np.all((k[:, GAB_UNIT] == 0.0) | (k[:, MU] == 0.0)))
 
 
-def steady_state(system: CoupledSystem, x: float, roughness_at_x: np.ndarray) -> SteadyState:
+def steady_state(
+    system: CoupledSystem, x: float, roughness_at_x: np.ndarray, rail_offset_m: np.ndarray | None = None
+) -> SteadyState:
+    """Steady state at ``x`` [m]; ``rail_offset_m`` (2,) [m]: a static rail deflection under the two
+    contacts from other loads (the other wheelsets of a bogie on the same track), added to this
+    wheelset's own."""
     w = system.wheelset
     modes = w.ws.modes
     n = w.ws.n_modes
@@ -112,6 +117,7 @@ def steady_state(system: CoupledSystem, x: float, roughness_at_x: np.ndarray) ->
     res = np.array([np.interp(x, tp.res_x, tp.res_z[c]) for c in range(2)])
     om2 = np.maximum(tp.omega**2, 1e-12)
     q_load = system.vehicle.axle_load_n / 2
+    offset = np.zeros(2) if rail_offset_m is None else np.asarray(rail_offset_m, dtype=float)
 
     def states(F, qs_dot, qz, qr):
         q = np.zeros(n)
@@ -121,7 +127,7 @@ def steady_state(system: CoupledSystem, x: float, roughness_at_x: np.ndarray) ->
         rhs = (Bd @ F + bd - Vd @ q_dot - K0 @ q)[R]
         q[R] = np.linalg.solve(KRR, rhs)
         eta = -(sz.T @ F[[2, 5]] + sy.T @ F[[1, 4]]) / om2
-        wz = sz @ eta - res * F[[2, 5]]
+        wz = sz @ eta - res * F[[2, 5]] + offset
         return q, q_dot, eta, wz
 
     def unpack(u):
@@ -154,7 +160,7 @@ def steady_state(system: CoupledSystem, x: float, roughness_at_x: np.ndarray) ->
     m0 = system.contact.models[0]
     delta0 = (q_load / m0.hertz_constant_n_m1_5) ** (2 / 3)
     phi_z = w.C[2, :nq][list(w.q_index).index(iz)] if iz in w.q_index else 1.0
-    rail0 = float(np.mean(sz @ (-(sz.T @ np.full(2, q_load)) / om2)))
+    rail0 = float(np.mean(sz @ (-(sz.T @ np.full(2, q_load)) / om2) + offset))
     qz0 = (rail0 - delta0) / phi_z
     u0 = np.array([fx0, fy0, q_load, fx0, fy0, q_load]) / q_load
     if mode == "creepage":

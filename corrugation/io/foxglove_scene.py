@@ -10,7 +10,9 @@ and the field names and layout below follow its published message definitions
 Frames: ``track`` (fixed; x along the track, y left, z up, origin on the track centre line
 at axle height, so the rail heads are at the contact height z ≈ −r) and ``wheelset``
 (child of ``track``; translated to the contact position x_m(t) and turned by the spin
-angle Ω·t about +y, the rolling direction for forward travel). Units: metres, seconds.
+angle Ω·t about +y, the rolling direction for forward travel). A pass with several wheelsets
+(a bogie, a train) has one such frame per wheelset, ``wheelset.<name>`` (e.g. ``wheelset.ws1``),
+at its own position x_m(t) − offset_m. Units: metres, seconds.
 """
 
 from __future__ import annotations
@@ -123,12 +125,44 @@ def _entity(ns: int, frame: str, ident: str, *, cubes=(), triangles=(), locked: 
     }
 
 
+def wheelset_groups(contacts) -> list[tuple[str, float, list[int]]]:
+    """The wheelsets of a pass from its contact list, in order of first appearance (the order
+    of their blocks in ``q``): ``(name, offset_m, contact indices)``. ``contacts`` holds
+    :class:`~corrugation.dynamics.result.ContactInfo` or ``/pass/info`` contact entries; an
+    entry without ``wheelset`` / ``offset_m`` (a recording before multi-wheelset passes)
+    belongs to the wheelset ``""`` at offset 0."""
+    groups: dict[str, tuple[float, list[int]]] = {}
+    for j, c in enumerate(contacts):
+        if isinstance(c, dict):
+            name, offset = c.get("wheelset") or "", c.get("offset_m") or 0.0
+        else:
+            name, offset = getattr(c, "wheelset", "") or "", getattr(c, "offset_m", 0.0) or 0.0
+        groups.setdefault(str(name), (float(offset), []))[1].append(j)
+    return [(name, off, idx) for name, (off, idx) in groups.items()]
+
+
+def wheelset_frames(info) -> list[tuple[str, float, float]]:
+    """(frame id, offset_m behind the leading wheelset, contact point x in wheelset axes) per
+    wheelset: the single frame ``wheelset`` for a one-wheelset pass, else ``wheelset.<name>``."""
+    groups = wheelset_groups(info.contacts)
+    if not groups:
+        return [(FRAME_WHEELSET, 0.0, 0.0)]
+    many = len(groups) > 1
+    return [
+        (f"{FRAME_WHEELSET}.{name}" if many else FRAME_WHEELSET, off, float(info.contacts[idx[0]].wheel_point_m[0]))
+        for name, off, idx in groups
+    ]
+
+
 def scene_update(info, ns: int) -> dict:
-    """The static scene at the start: one rail head per rail (along the whole run) and, if the
-    pass has geometry, the undeformed wheelset surface in the ``wheelset`` frame."""
+    """The static scene at the start: one rail head per rail (along the whole run of every
+    wheelset) and, if the pass has geometry, the undeformed wheelset surface in each wheelset's
+    frame (entity ``wheelset``, or ``wheelset.<name>`` per wheelset of a bogie or train)."""
     entities = []
-    x0 = float(info.x0_m)
-    x1 = x0 + float(info.speed_m_s) * float(info.duration_s)
+    frames = wheelset_frames(info)
+    back = max(off for _f, off, _cx in frames)  # the last wheelset starts this far behind x0
+    x0 = float(info.x0_m) - back
+    x1 = float(info.x0_m) + float(info.speed_m_s) * float(info.duration_s)
     length = abs(x1 - x0) + 2 * RAIL_MARGIN_M
     rails: dict[str, tuple[float, float]] = {}
     for c in info.contacts:
@@ -152,14 +186,16 @@ def scene_update(info, ns: int) -> dict:
             "colors": [],
             "indices": np.asarray(g.faces, dtype=np.int64).reshape(-1).tolist(),
         }
-        entities.append(
-            _entity(ns, FRAME_WHEELSET, "wheelset", triangles=[tri], locked=True, meta={"scenario": info.scenario})
-        )
+        for frame, off, _cx in frames:
+            meta = {"scenario": info.scenario} if len(frames) == 1 else {"scenario": info.scenario, "offset_m": off}
+            entities.append(_entity(ns, frame, frame, triangles=[tri], locked=True, meta=meta))
     return {"deletions": [], "entities": entities}
 
 
-def frame_transform(ns: int, x_m: float, t_s: float, spin_rad_s: float, contact_x_m: float = 0.0) -> dict:
-    """Pose of the ``wheelset`` frame in ``track`` at time ``t_s`` [s]: translation to the
+def frame_transform(
+    ns: int, x_m: float, t_s: float, spin_rad_s: float, contact_x_m: float = 0.0, frame: str = FRAME_WHEELSET
+) -> dict:
+    """Pose of a wheelset ``frame`` in ``track`` at time ``t_s`` [s]: translation to its
     contact position ``x_m`` [m] (minus the contact point's x in wheelset axes) and rotation
     by Ω·t about +y (quaternion (0, sin θ/2, 0, cos θ/2))."""
     x = float(x_m) - float(contact_x_m) if math.isfinite(float(x_m)) else 0.0
@@ -167,7 +203,7 @@ def frame_transform(ns: int, x_m: float, t_s: float, spin_rad_s: float, contact_
     return {
         "timestamp": stamp(ns),
         "parent_frame_id": FRAME_TRACK,
-        "child_frame_id": FRAME_WHEELSET,
+        "child_frame_id": frame,
         "translation": {"x": x, "y": 0.0, "z": 0.0},
         "rotation": {"x": 0.0, "y": math.sin(half), "z": 0.0, "w": math.cos(half)},
     }

@@ -277,10 +277,7 @@ class McapRecorder:
             "sample_every": int(info.sample_every),
             "duration_s": float(info.duration_s),
             "x0_m": float(info.x0_m),
-            "contacts": [
-                {"name": c.name, "rail": c.rail, "wheel_point_m": jsonable(list(c.wheel_point_m))}
-                for c in info.contacts
-            ],
+            "contacts": [_contact_entry(c) for c in info.contacts],
             "n_wheelset_modes": int(info.n_wheelset_modes),
             "wheelset_mode_f_hz": jsonable(np.asarray(info.wheelset_mode_f_hz, dtype=float)),
             "has_geometry": info.geometry is not None,
@@ -325,22 +322,27 @@ class McapRecorder:
             else None
         )
         info = self._info
-        cx = float(info.contacts[0].wheel_point_m[0]) if info.contacts else 0.0
+        # each contact's own track position: x_m is the leading wheelset's, a trailing one's is x_m − offset_m
+        offsets = [float(c.offset_m or 0.0) for c in info.contacts]
+        x_c = {0.0: x_l, **{d: jsonable(x - d) for d in set(offsets) if d != 0.0}}
+        frames = fox.wheelset_frames(info)
         for i in range(n):
             ns = to_ns(t_l[i])
             for j, name in enumerate(names):
-                msg = {"t_s": t_l[i], "x_m": x_l[i]}
+                msg = {"t_s": t_l[i], "x_m": x_c[offsets[j]][i]}
                 for k, v in lists.items():
                     msg[k] = v[i][j]
                 self._write(f"/contact/{name}", msg, ns)
                 self._log_contact_loss(name, msg.get("normal_force_n"), t_l[i], ns)
-            self._write(
-                fox.TOPIC_TF,
-                fox.frame_transform(
-                    self.start_time_ns + ns, x_l[i] if x_l[i] is not None else math.nan, t_l[i], info.spin_rad_s, cx
-                ),
-                ns,
-            )
+            for frame, offset, cx in frames:
+                xi = x_c[offset][i]
+                self._write(
+                    fox.TOPIC_TF,
+                    fox.frame_transform(
+                        self.start_time_ns + ns, xi if xi is not None else math.nan, t_l[i], info.spin_rad_s, cx, frame
+                    ),
+                    ns,
+                )
             if q is not None or dom is not None:
                 msg = {"t_s": t_l[i]}
                 if q is not None:
@@ -379,6 +381,16 @@ class McapRecorder:
             msg["s_m"] = jsonable(s)
             msg["wear_depth_m"] = jsonable(sums[rail])
         return out
+
+
+def _contact_entry(c) -> dict:
+    """A ``/pass/info`` contact; ``wheelset`` / ``offset_m`` only for a pass that names its
+    wheelsets, so single-wheelset recordings keep their layout (readers default them to "", 0)."""
+    out = {"name": c.name, "rail": c.rail, "wheel_point_m": jsonable(list(c.wheel_point_m))}
+    if c.wheelset or c.offset_m:
+        out["wheelset"] = str(c.wheelset)
+        out["offset_m"] = float(c.offset_m)
+    return out
 
 
 _SAMPLE_FIELDS = ("t_s", "x_m") + CONTACT_SCALARS + CONTACT_VECTORS + ("q", "spin_perturbation_rad_s")

@@ -7,6 +7,7 @@ the log, so Foxglove's 3-D and Log panels show the pass.
 from __future__ import annotations
 
 from . import foxglove_scene
+from .foxglove_scene import wheelset_groups  # noqa: F401  (the recording's wheelset layout, for readers)
 
 # Fields of a contact sample, (PassResult / chunk field name, per-contact shape).
 CONTACT_SCALARS = ("normal_force_n", "fx_n", "fy_n", "mz_nm", "xi", "eta", "phi_1_m", "roughness_m")
@@ -45,7 +46,14 @@ SCHEMAS: dict[str, dict] = {
                 "type": "array",
                 "items": {
                     "type": "object",
-                    "properties": {"name": {"type": "string"}, "rail": {"type": "string"}, "wheel_point_m": _VEC3},
+                    "properties": {
+                        "name": {"type": "string"},
+                        "rail": {"type": "string"},
+                        "wheel_point_m": _VEC3,
+                        # multi-wheelset passes only (absent: one wheelset, offset 0)
+                        "wheelset": {"type": "string"},
+                        "offset_m": {"type": "number"},
+                    },
                     "required": ["name", "rail", "wheel_point_m"],
                 },
             },

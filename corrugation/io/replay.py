@@ -16,6 +16,19 @@ file sink only — no viewer, no network. Entity paths (all on the timeline ``ti
 - ``/displacement/<contact>/{wheel,rail}_{x,y,z}_m`` — Scalars [m] (not amplified).
 - ``/wheelset/spin_perturbation_rad_s`` — Scalars [rad/s].
 - ``/wear/<rail>`` — static BarChart of wear depth [m] along s [m].
+
+A pass with several wheelsets (a bogie, a train: contacts ``ws1.left``, ``ws1.right``,
+``ws2.left`` …, each with its ``wheelset`` and ``offset_m`` in ``/pass/info``) draws every
+wheelset in axes riding with the leading one (a wheelset at track position x_m − offset_m sits
+at x = −offset_m; the one-wheelset view above is the case offset 0):
+
+- ``/world/wheelsets/<ws>`` — static Transform3D, translation (−offset_m, 0, 0).
+- ``/world/wheelsets/<ws>/mesh`` — Mesh3D deformed by the wheelset's own block of ``q``.
+- ``/world/wheelsets/<ws>/orbit/<point>/{point,trail}``, ``/world/wheelsets/<ws>/rail/<point>/point``
+  — as above, ``<point>`` the contact name without the ``<ws>.`` prefix (``left``).
+- ``/wheelsets/<ws>/x_m`` — Scalars, the wheelset's contact position along the track [m].
+- the series ``/forces``, ``/creepage``, ``/roughness``, ``/displacement`` per full contact name
+  (``/forces/ws1.left/normal_force_n``); ``/wheelset/spin_perturbation_rad_s`` is the leading wheelset's.
 """
 
 from __future__ import annotations
@@ -32,6 +45,7 @@ import numpy as np
 from ..errors import CorrugationError
 from ..fileio import atomic_write
 from .mcap_recorder import CONTACT_SCALARS, CONTACT_VECTORS
+from .mcap_schemas import wheelset_groups
 
 MCAP_MAGIC = b"\x89MCAP0\r\n"
 
@@ -227,9 +241,14 @@ def _write_rrd(data: PassRecording, path: Path, amplify: float, every: int, blue
             ),
         )
         rec.log("/world", rr.ViewCoordinates.FLU, static=True)
-        for c in info.get("contacts", []):
-            _log_contact(rec, data.contacts[c["name"]], np.array(c["wheel_point_m"], dtype=float), amplify, every)
-        _log_wheelset(rec, data, amplify, every)
+        contacts = info.get("contacts", [])
+        groups = wheelset_groups(contacts)
+        if len(groups) <= 1:  # one wheelset: the original layout
+            for c in contacts:
+                _log_contact(rec, data.contacts[c["name"]], np.array(c["wheel_point_m"], dtype=float), amplify, every)
+            _log_wheelset(rec, data, amplify, every)
+        else:
+            _log_wheelsets(rec, data, groups, amplify, every)
         if data.spin_perturbation_rad_s.size:
             idx = _decimate(data.modal_t_s.size, every)
             _scalars(rec, "/wheelset/spin_perturbation_rad_s", data.modal_t_s[idx], data.spin_perturbation_rad_s[idx])
@@ -256,13 +275,54 @@ def _scalars(rec, entity: str, t, y) -> None:
     rec.send_columns(entity, indexes=_time(t), columns=rr.Scalars.columns(scalars=np.asarray(y, dtype=float)))
 
 
-def _log_contact(rec, cs: ContactSeries, point: np.ndarray, amplify: float, every: int) -> None:
+def _log_wheelsets(rec, data: PassRecording, groups, amplify: float, every: int) -> None:
+    """Every wheelset of a bogie or train under ``/world/wheelsets/<ws>``, at x = −offset_m."""
+    import rerun as rr
+
+    contacts = data.info["contacts"]
+    n_ws = len(groups)
+    n_cols = data.q.shape[1] if data.q.ndim == 2 else 0
+    n_modes = int(data.info.get("n_wheelset_modes", 0) or 0)
+    if n_modes * n_ws != n_cols:  # q holds the wheelsets' blocks side by side, whatever the header says
+        n_modes = n_cols // n_ws
+    for k, (ws, offset, idx) in enumerate(groups):
+        part = rr.escape_entity_path_part(ws)
+        base = f"/world/wheelsets/{part}"
+        rec.log(base, rr.Transform3D(translation=[-offset if offset else 0.0, 0.0, 0.0]), static=True)
+        for j in idx:
+            c = contacts[j]
+            local = c["name"][len(ws) + 1 :] if c["name"].startswith(f"{ws}.") else c["name"]
+            cs = data.contacts[c["name"]]
+            point = np.array(c["wheel_point_m"], dtype=float)
+            _log_contact(rec, cs, point, amplify, every, world=base, local=local, share=n_ws)
+        first = data.contacts[contacts[idx[0]]["name"]]
+        if first.t_s.size:
+            rows = _decimate(first.t_s.size, every)
+            _scalars(rec, f"/wheelsets/{part}/x_m", first.t_s[rows], first.x_m[rows])
+        cols = slice(k * n_modes, (k + 1) * n_modes)
+        _log_wheelset(rec, data, amplify, every, entity=f"{base}/mesh", q_cols=cols, share=n_ws)
+
+
+def _log_contact(
+    rec,
+    cs: ContactSeries,
+    point: np.ndarray,
+    amplify: float,
+    every: int,
+    *,
+    world: str = "/world",
+    local: str | None = None,
+    share: int = 1,
+) -> None:
+    """One contact's series (under its full name) and its orbit / rail points under
+    ``<world>/orbit/<local>`` and ``<world>/rail/<local>``; ``share`` wheelsets split the trail budget."""
     import rerun as rr
 
     n = cs.t_s.size
     if n == 0:
         return
     name = rr.escape_entity_path_part(cs.name)  # a name with "/" or spaces stays one path part
+    where = rr.escape_entity_path_part(cs.name if local is None else local)
     idx = _decimate(n, every)
     t = cs.t_s[idx]
     for k, y in cs.scalars.items():
@@ -275,33 +335,44 @@ def _log_contact(rec, cs: ContactSeries, point: np.ndarray, amplify: float, ever
     if "wheel_disp_m" in cs.vectors:
         pts = point + amplify * np.nan_to_num(cs.vectors["wheel_disp_m"][idx])
         rec.send_columns(
-            f"/world/orbit/{name}/point",
+            f"{world}/orbit/{where}/point",
             indexes=_time(t),
             columns=rr.Points3D.columns(positions=pts).partition([1] * len(idx)),
         )
-        rec.log(f"/world/orbit/{name}/point", rr.Points3D.from_fields(radii=[-3.0]), static=True)  # 3 ui px
-        _log_trail(rec, f"/world/orbit/{name}/trail", t, pts)
+        rec.log(f"{world}/orbit/{where}/point", rr.Points3D.from_fields(radii=[-3.0]), static=True)  # 3 ui px
+        _log_trail(rec, f"{world}/orbit/{where}/trail", t, pts, budget=TRAIL_POINT_BUDGET // max(share, 1))
     if "rail_disp_m" in cs.vectors:
         pts = point + amplify * np.nan_to_num(cs.vectors["rail_disp_m"][idx])
         rec.send_columns(
-            f"/world/rail/{name}/point",
+            f"{world}/rail/{where}/point",
             indexes=_time(t),
             columns=rr.Points3D.columns(positions=pts).partition([1] * len(idx)),
         )
 
 
-def _log_trail(rec, entity: str, t: np.ndarray, pts: np.ndarray) -> None:
-    """Growing LineStrips3D: row i holds points 0..i (of a row subset fitting the budget)."""
+def _log_trail(rec, entity: str, t: np.ndarray, pts: np.ndarray, budget: int = TRAIL_POINT_BUDGET) -> None:
+    """Growing LineStrips3D: row i holds points 0..i (of a row subset fitting ``budget`` points)."""
     import rerun as rr
 
     n = len(t)
     # rows × mean length ≈ rows · n / 2 ≤ budget
-    rows = _decimate(n, 1, budget_rows=max(1, int(2 * TRAIL_POINT_BUDGET / max(n, 1))))
+    rows = _decimate(n, 1, budget_rows=max(1, int(2 * budget / max(n, 1))))
     strips = [pts[: i + 1] for i in rows]
     rec.send_columns(entity, indexes=_time(t[rows]), columns=rr.LineStrips3D.columns(strips=strips))
 
 
-def _log_wheelset(rec, data: PassRecording, amplify: float, every: int) -> None:
+def _log_wheelset(
+    rec,
+    data: PassRecording,
+    amplify: float,
+    every: int,
+    *,
+    entity: str = "/world/wheelset",
+    q_cols: slice = slice(None),
+    share: int = 1,
+) -> None:
+    """The deformed mesh at ``entity``, by the modal coordinates ``q[:, q_cols]`` (one wheelset's
+    block); ``share`` wheelsets split the mesh budget."""
     import rerun as rr
 
     g = data.geometry
@@ -310,22 +381,24 @@ def _log_wheelset(rec, data: PassRecording, amplify: float, every: int) -> None:
     v0, faces, shapes = g["vertices"], g["faces"], g["mode_shapes"]
     # only topology and colour are static: static components shadow temporal ones in Rerun
     rec.log(
-        "/world/wheelset",
+        entity,
         rr.Mesh3D.from_fields(triangle_indices=faces, albedo_factor=[0.6, 0.6, 0.65, 1.0]),
         static=True,
     )
-    m = min(shapes.shape[2], data.q.shape[1] if data.q.ndim == 2 else 0)
+    q_all = data.q[:, q_cols] if data.q.ndim == 2 else np.zeros((0, 0))
+    m = min(shapes.shape[2], q_all.shape[1])
     n = data.modal_t_s.size
     if m == 0 or n == 0:
         rec.set_time("time", duration=0.0)
-        rec.log("/world/wheelset", rr.Mesh3D.from_fields(vertex_positions=v0))
+        rec.log(entity, rr.Mesh3D.from_fields(vertex_positions=v0))
         return
-    idx = _decimate(n, every, budget_rows=max(1, MESH_VERTEX_BUDGET // max(v0.shape[0], 1)))
-    q = np.nan_to_num(data.q[idx, :m])  # (r, m)
+    budget = MESH_VERTEX_BUDGET // max(share, 1)
+    idx = _decimate(n, every, budget_rows=max(1, budget // max(v0.shape[0], 1)))
+    q = np.nan_to_num(q_all[idx, :m])  # (r, m)
     u = np.einsum("kdm,rm->rkd", shapes[:, :, :m], q)  # (r, k, 3)
     verts = v0[None] + amplify * u
     rec.send_columns(
-        "/world/wheelset",
+        entity,
         indexes=_time(data.modal_t_s[idx]),
         columns=rr.Mesh3D.columns(vertex_positions=verts.reshape(-1, 3)).partition([v0.shape[0]] * len(idx)),
     )

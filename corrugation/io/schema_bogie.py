@@ -4,9 +4,10 @@ from __future__ import annotations
 
 from pydantic import Field, model_validator
 
-from ..vehicle.params import AxleParams, BogieParams
-from .config import StrictModel, load_config
-from .schema_vehicle import DrivetrainSchema, SuspensionSchema
+from ..errors import ConfigError
+from ..vehicle.params import AxleParams, BogieParams, RailVehicleParams, SecondaryParams, TrainParams
+from .config import StrictModel, load_config, load_yaml
+from .schema_vehicle import DrivetrainSchema, SpringDamperSchema, SuspensionSchema
 
 
 class FrameInertiaSchema(StrictModel):
@@ -27,6 +28,22 @@ class AxleSchema(StrictModel):
     drivetrain: DrivetrainSchema | None = Field(default=None, description="traction drive (none: trailer axle)")
 
 
+class SecondarySchema(StrictModel):
+    """Secondary suspension, one spring-damper per side and direction, to the carbody."""
+
+    vertical: SpringDamperSchema
+    lateral: SpringDamperSchema
+    longitudinal: SpringDamperSchema
+    half_span_m: float = Field(gt=0, le=2.0, description="|y| of the secondary springs [m]")
+    height_m: float = Field(gt=0, le=3.0, description="height of the secondary springs above the rails [m]")
+
+    def to_params(self) -> SecondaryParams:
+        return SecondaryParams(
+            self.vertical.to_params(), self.lateral.to_params(), self.longitudinal.to_params(), self.half_span_m,
+            self.height_m,
+        )  # fmt: skip
+
+
 class BogieSchema(StrictModel):
     name: str = Field(min_length=1, description="bogie name")
     kind: str = Field(pattern="^bogie$", description="'bogie' (a single-wheelset vehicle file has no kind)")
@@ -40,6 +57,9 @@ class BogieSchema(StrictModel):
     carbody_load_n: float = Field(ge=0, le=1e6, description="carbody weight share on this bogie [N]")
     pivot_height_m: float = Field(gt=0, le=3.0, description="height of the pivot above the rails [m]")
     gravity_m_s2: float = Field(default=9.81, gt=0, description="gravitational acceleration [m/s²]")
+    secondary_suspension: SecondarySchema | None = Field(
+        default=None, description="secondary suspension to the carbody (a pass needs it; the statics do not)"
+    )
 
     @model_validator(mode="after")
     def _distinct_axles(self):
@@ -68,8 +88,79 @@ class BogieSchema(StrictModel):
             self.carbody_load_n,
             self.pivot_height_m,
             self.gravity_m_s2,
+            self.secondary_suspension.to_params() if self.secondary_suspension else None,
         )
 
 
 def load_bogie(path, overrides=()) -> BogieParams:
     return load_config(path, BogieSchema, overrides).to_params()
+
+
+class RailVehicleSchema(StrictModel):
+    name: str = Field(min_length=1, description="vehicle name")
+    bogies: list[str] = Field(
+        min_length=2, max_length=2, description="front and rear bogie files (relative to this file)"
+    )
+    bogie_centre_distance_m: float = Field(gt=2.0, le=40.0, description="distance between the bogie centres [m]")
+    length_m: float = Field(gt=2.0, le=60.0, description="vehicle length over the couplers [m]")
+    count: int = Field(default=1, ge=1, le=20, description="how many such vehicles follow each other")
+
+
+class TrainSchema(StrictModel):
+    name: str = Field(min_length=1, description="train name")
+    kind: str = Field(pattern="^train$", description="'train'")
+    source: str = ""
+    description: str = ""
+    vehicles: list[RailVehicleSchema] = Field(min_length=1, max_length=20, description="the vehicles, front first")
+
+    @model_validator(mode="after")
+    def _fits(self):
+        for v in self.vehicles:
+            if v.bogie_centre_distance_m >= v.length_m:
+                raise ValueError(
+                    f"vehicle {v.name!r}: bogie_centre_distance_m {v.bogie_centre_distance_m} must be below its "
+                    f"length_m {v.length_m}"
+                )
+        return self
+
+
+def load_train(path, overrides=()) -> TrainParams:
+    """A train file and the bogie files it names (paths relative to it)."""
+    from pathlib import Path
+
+    path = Path(path)
+    t = load_config(path, TrainSchema, overrides)
+    cache: dict = {}
+
+    def bogie(rel: str) -> BogieParams:
+        p = (path.parent / rel).resolve()
+        if p not in cache:
+            if not p.is_file():
+                raise ConfigError(f"{path}: bogie file {rel!r} not found ({p})")
+            cache[p] = load_bogie(p)
+        return cache[p]
+
+    vehicles = []
+    for v in t.vehicles:
+        rv = RailVehicleParams(v.name, (bogie(v.bogies[0]), bogie(v.bogies[1])), v.bogie_centre_distance_m, v.length_m)
+        vehicles.extend([rv] * v.count)
+    return TrainParams(t.name, tuple(vehicles))
+
+
+def vehicle_kind(path) -> str:
+    """'bogie', 'train' or 'wheelset' (a single-wheelset vehicle file has no ``kind``)."""
+    data, _ = load_yaml(path)
+    kind = data.get("kind", "wheelset") if isinstance(data, dict) else "wheelset"
+    return kind if kind in ("bogie", "train") else "wheelset"
+
+
+def load_any_vehicle(path, overrides=()):
+    """A vehicle file of any kind: VehicleParams (one wheelset), BogieParams or TrainParams."""
+    kind = vehicle_kind(path)
+    if kind == "bogie":
+        return load_bogie(path, overrides)
+    if kind == "train":
+        return load_train(path, overrides)
+    from .schema_vehicle import load_vehicle
+
+    return load_vehicle(path, overrides)

@@ -104,6 +104,11 @@ class PassSchema(StrictModel):
         "exact (Kalker's exact transient rolling, normal and tangential, on that gap; ~20 ms per step: "
         "short validation passes)",
     )
+    track_damping: Literal["full", "diagonal"] = Field(
+        default="full",
+        description="track modal damping: full (the modal damping matrix of the pads and ballast) or diagonal "
+        "(its diagonal only, the classical approximation, 5–20 % off the point receptance)",
+    )
 
     @model_validator(mode="after")
     def _local_normal_needs_local_wear(self):
@@ -226,7 +231,13 @@ class TrafficEntry(StrictModel):
         default=None, gt=0, le=150, description="speed of this traffic [m/s] (default operating)"
     )
     traction_torque_nm: float | None = Field(default=None, description="driving torque of this traffic [N·m]")
-    passes_per_update: float = Field(gt=0, description="wheel passages of this traffic per roughness update")
+    passes_per_update: float = Field(
+        gt=0, description="passages of this traffic per roughness update (of its vehicle: a bogie or train counts once)"
+    )
+    vehicle: ConfigRef | None = Field(
+        default=None,
+        description="this traffic's vehicle file (one wheelset, a bogie or a train; default: the scenario's)",
+    )
 
 
 class GrowthSchema(StrictModel):
@@ -326,6 +337,12 @@ def _split_ref_overrides(data: dict, overrides) -> tuple[list, dict]:
     rest, origins = [], {}
     for item in overrides:
         parts, value, origin = parse_override(item)
+        if len(parts) in (1, 2) and parts[0] in REF_KEYS and isinstance(value, str) and parts[-1] in (parts[0], "path"):
+            # a new file for the reference (``vehicle=...`` or ``vehicle.path=...``), in order: the
+            # ``<ref>.set.*`` overrides after it edit the new file, those before it are for the old one
+            ref = data.get(parts[0])
+            data[parts[0]] = {"path": value} if not isinstance(ref, dict) or len(parts) == 1 else {**ref, "path": value}
+            continue
         if len(parts) >= 3 and parts[0] in REF_KEYS and parts[1] == "set":
             ref = data.get(parts[0])
             if isinstance(ref, str):

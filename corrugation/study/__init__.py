@@ -6,6 +6,7 @@ import it.
 ===================  ==========================================================
 ``scenario``         validated scenario → models (``ScenarioModels``), coupled system,
                      initial roughness
+``consist``          bogies and trains: their track windows, statics, merged results
 ``single_pass``      the one way to run a pass and save/record it (``corrugation pass``,
                      the growth study's pass_first/ and pass_last/)
 ``growth_run``       growth study: passes → roughness updates → checkpoints, resume

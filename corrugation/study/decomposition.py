@@ -119,6 +119,11 @@ def run_growth_decomposition(
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     su = growth_setup(sc)
+    if max(su.axles) > 1:
+        raise ConfigError(
+            f"{sc.path}: growth-rate --decompose splits the wear of one wheelset; this scenario's vehicle has "
+            f"{max(su.axles)} wheelsets (run `growth-rate` without --decompose, or a one-wheelset vehicle file)"
+        )
     bands = linear_bands(su)
     bar = tqdm(total=len(bands) * int(per_band) + 1, disable=not progress, desc="bands", unit="pass")
     dec = growth_decomposition(su, amplitude_m, bands, per_band, progress=lambda: bar.update(1))

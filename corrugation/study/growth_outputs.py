@@ -62,6 +62,7 @@ class GrowthHistory:
     pass_wall_time_s: float
     updates_requested: int
     levels_method_b_db: np.ndarray | None = None
+    wheelset_wear: list | None = None  # per-wheelset wear of the last update (bogie, train)
 
     @property
     def updates_done(self) -> int:
@@ -91,6 +92,10 @@ class GrowthSummary:
     growing: bool = True  # False: no rankable band grows (``note`` says so)
     note: str = ""
     curve: dict | None = None  # the quasi-static curving solution of a scenario's curve (None: tangent track)
+    # a bogie or a train: passes count axle passages (``axles_per_pass`` per vehicle passage) and
+    # each wheelset's share of the wear of the last update
+    axles_per_pass: int | list = 1  # a list: per traffic entry
+    wheelset_wear: list | None = None
 
     def to_dict(self) -> dict:
         return asdict(self)
@@ -218,6 +223,11 @@ def write_growth_outputs(
             "record has a positive growth rate"
         ),
         curve=(lambda c: None if c is None else c.summary())(models.curve_setup()),
+        axles_per_pass=int(setup.axles_per_pass) if len(set(setup.axles)) == 1 else list(setup.axles),
+        wheelset_wear=history.wheelset_wear,
     )
+    if history.wheelset_wear:
+        header = list(history.wheelset_wear[0])
+        atomic_write_text(out / "wheelset_wear.csv", csv_text(header, history.wheelset_wear))
     atomic_write_json(out / "summary.json", summary.to_dict())
     return summary, rows

@@ -19,7 +19,7 @@ from ..growth.growth_rate import dominant_bands
 from ..io.schema_scenario import load_scenario
 from .growth_outputs import RAILS, csv_text
 from .growth_run import growth_setup, linear_bands
-from .single_pass import run_scenario_pass
+from .single_pass import run_scenario_pass, wear_of_pass
 
 
 def run_growth_rate(
@@ -56,9 +56,12 @@ def run_growth_rate(
     def run_wear(profile):
         res = [run_scenario_pass(system, profile, x0, models.wear_law).result for system, x0 in systems]
         bar.update(1)
-        return [(r.wear_s_m, r.wear_depth_m) for r in res]
+        # per axle passage, as the growth loop counts them (a bogie's wheelsets share its passage)
+        return [(s, d / a) for (s, d), a in zip(map(wear_of_pass, res), su.axles)]
 
-    lg = linear_growth(run_wear, base, seg, probes, amplitude_m, [n for _, n in traffic], pass_gain, wear_gain)
+    lg = linear_growth(
+        run_wear, base, seg, probes, amplitude_m, [n * a for (_, n), a in zip(traffic, su.axles)], pass_gain, wear_gain
+    )
     lg = reduce_per_band(lg, bands, band_of)
     bar.close()
     atomic_write_text(

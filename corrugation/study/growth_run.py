@@ -41,7 +41,7 @@ from ..io.schema_scenario import load_scenario
 from .growth_outputs import GrowthHistory, GrowthSummary, write_growth_outputs
 from .run_dir import finish_run, project_relative, start_run
 from .scenario import ScenarioModels, filtered_roughness, operating_of
-from .single_pass import run_scenario_pass
+from .single_pass import merged_result, run_scenario_pass, wear_contributions
 
 
 @dataclass
@@ -93,6 +93,14 @@ def _load_checkpoint(path: Path, identity: str, full_hash: str, updates: int) ->
     return data
 
 
+def _traffic_models(sc, models) -> list:
+    """The models of each traffic entry: the scenario's, or with the entry's own vehicle file."""
+    g = sc.schema.growth
+    if not g.traffic:
+        return [models]
+    return [models if t.vehicle is None else models.with_vehicle(t.vehicle) for t in g.traffic]
+
+
 def _traffic(sc) -> list[tuple[OperatingParams, float]]:
     g = sc.schema.growth
     if not g.traffic:
@@ -113,14 +121,36 @@ class GrowthSetup:
     segment: tuple[float, float]  # common run segment [m]
     pass_gain: Gain | None  # patch filter on the roughness seen by a pass
     wear_gain: Gain | None  # contact filter on the wear increment
+    axles: tuple = (1,)  # wheelsets of each traffic entry's vehicle: passages are counted per axle
+
+    @property
+    def axles_per_pass(self) -> int:
+        """Wheelsets per vehicle passage (of the first traffic entry; ``axles`` has them all)."""
+        return int(self.axles[0])
+
+    def axle_passes(self, traffic=None) -> float:
+        """Axle passages of one update: Σ passages × wheelsets over the traffic entries."""
+        return float(sum(n * a for (_, n), a in zip(traffic or self.traffic, self.axles)))
 
 
 def growth_setup(sc) -> GrowthSetup:
     models = ScenarioModels.build(sc)
     traffic = _traffic(sc)
-    systems = [models.pass_system(op) for op, _ in traffic]
+    entry_models = _traffic_models(sc, models)
+    systems = [m.pass_system(op) for m, (op, _) in zip(entry_models, traffic)]
     T = models.settings().duration_s
-    seg = (max(x0 for _, x0 in systems), min(x0 + op.speed_m_s * T for (op, _), (_, x0) in zip(traffic, systems)))
+    # the stretch every wheelset covered: a bogie's trailing axle starts its wheelbase behind the first
+    behinds = [m.window_length_m() for m in entry_models]
+    behind = max(behinds)
+    seg = (
+        max(x0 for _, x0 in systems),
+        min(x0 - b + op.speed_m_s * T for (op, _), (_, x0), b in zip(traffic, systems, behinds)),
+    )
+    if seg[1] - seg[0] < 0.2:
+        raise ConfigError(
+            f"{sc.path}: the pass covers {seg[1] - seg[0]:.2f} m of rail under every wheelset (pass length "
+            f"minus the {behind:.2f} m wheelbase): lengthen pass.duration_s"
+        )
     return GrowthSetup(
         models,
         traffic,
@@ -128,6 +158,7 @@ def growth_setup(sc) -> GrowthSetup:
         seg,
         models.patch_filter_gain(systems[0][0]),
         models.contact_filter_gain(systems[0][0]) if sc.schema.growth.contact_filter else None,
+        tuple(getattr(system, "n_wheelsets", 1) for system, _ in systems),
     )
 
 
@@ -182,6 +213,7 @@ def _run(sc, out, ck_path, ck, shash, ident, t_start, progress, record) -> Growt
         wall_before = float(ck["wall_time_s"]) if "wall_time_s" in ck else 0.0
         wall_pass = float(ck["pass_wall_time_s"]) if "pass_wall_time_s" in ck else 0.0
 
+    ws_wear = None
     bar = tqdm(total=updates, initial=k0, disable=not progress, desc="updates", unit="update")
     for k in range(k0, updates):
         pass_rough = filtered_roughness(rough, seg, su.pass_gain)
@@ -207,10 +239,14 @@ def _run(sc, out, ck_path, ck, shash, ident, t_start, progress, record) -> Growt
             results = list(pool.map(one, systems, save_to))
         wall_pass += time.perf_counter() - t0
         _warn_loss_of_contact(k, results)
-        contrib = [WearContribution(r.wear_s_m, r.wear_depth_m, n) for r, (_, n) in zip(results, traffic)]
+        contrib = [
+            WearContribution(s, d, m) for r, (_, n) in zip(results, traffic) for s, d, m in wear_contributions(r, n)
+        ]
+        if k == updates - 1:
+            ws_wear = wheelset_wear_rows(results, traffic, seg)
         inc = wear_increment(rough, contrib, seg, su.wear_gain)
         rough = update_roughness(rough, inc)
-        passes_hist.append(passes_hist[-1] + sum(n for _, n in traffic))
+        passes_hist.append(passes_hist[-1] + su.axle_passes())
         level_hist.append(_levels(rough, inside))
         level_b_hist.append(_levels_b(rough, inside))
         _save_checkpoint(
@@ -235,16 +271,51 @@ def _run(sc, out, ck_path, ck, shash, ident, t_start, progress, record) -> Growt
         wall_pass,
         updates,
         np.array(level_b_hist),
+        ws_wear,
     )
     summary, rows = write_growth_outputs(sc, su, history, shash, out)
     return GrowthResult(summary, rows, out, history)
+
+
+def wheelset_wear_rows(results, traffic, segment) -> list[dict] | None:
+    """Each wheelset's wear in one update of a bogie or train study (None for single wheelsets):
+    per rail the mean depth per passage [m] and the rms of its mean-removed part [m] over the run
+    segment (what shapes the roughness), and its share of the vehicle's mean wear [-]."""
+    from .consist import ConsistPassResult
+
+    rows = []
+    for i, (r, (op, _)) in enumerate(zip(results, traffic)):
+        if not isinstance(r, ConsistPassResult):
+            return None
+        per = r.wheelset_results()
+        means = []
+        for name, pr in per:
+            s = pr.wear_s_m
+            inside = (s >= segment[0]) & (s <= segment[1])
+            d = pr.wear_depth_m[:, inside]
+            means.append(d.mean(axis=1))
+            rows.append(
+                {
+                    "traffic": i,
+                    "speed_m_s": f"{op.speed_m_s:g}",
+                    "wheelset": name,
+                    "mean_depth_left_m": f"{d[0].mean():.6e}",
+                    "mean_depth_right_m": f"{d[1].mean():.6e}",
+                    "rms_shape_left_m": f"{np.std(d[0]):.6e}",
+                    "rms_shape_right_m": f"{np.std(d[1]):.6e}",
+                }
+            )
+        total = np.sum(means)
+        for row, m in zip(rows[-len(per) :], means):
+            row["share"] = f"{np.sum(m) / total:.6f}" if total > 0 else ""
+    return rows
 
 
 def _warn_loss_of_contact(k: int, results) -> None:
     from ..io.pass_outputs import loss_of_contact_warning
 
     for r in results:
-        msg = loss_of_contact_warning(r)
+        msg = loss_of_contact_warning(merged_result(r))
         if msg:
             warn(f"update {k + 1}: {msg}")
             return

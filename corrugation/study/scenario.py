@@ -41,6 +41,7 @@ class ScenarioModels:
     vehicle: VehicleParams
     wear_law: WearLaw | None  # None: the scenario has no wear block
     curve_geometry: object | None = None  # ProfileGeometry of the scenario's curve (None: tangent track)
+    consist: object | None = None  # BogieParams / TrainParams of a bogie or train vehicle file (None: one wheelset)
     _curve_cache: dict = field(default_factory=dict, repr=False)
 
     @staticmethod
@@ -61,7 +62,8 @@ class ScenarioModels:
         p, sets = sc.ref(s.contact)
         cparams = load_contact(p, sets)
         p, sets = sc.ref(s.vehicle)
-        veh = load_vehicle(p, sets)
+        consist = _load_consist(p, sets)
+        veh = load_vehicle(p, sets) if consist is None else _lead_axle_vehicle(consist)
         wl = None
         if s.wear is not None:
             p, sets = sc.ref(s.wear)
@@ -71,7 +73,12 @@ class ScenarioModels:
             from .curve_setup import curve_geometry
 
             cg = curve_geometry(s.curve, sc.base, str(sc.path))
-        return ScenarioModels(sc, ws, tm, cparams, veh, wl, cg)
+            if consist is not None:
+                raise ConfigError(
+                    f"{sc.path}: curve: runs one wheelset through the quasi-static curving solution; a bogie or "
+                    "train vehicle file is for tangent track (curving of a whole bogie in the pass is not modelled)"
+                )
+        return ScenarioModels(sc, ws, tm, cparams, veh, wl, cg, consist=consist)
 
     # ------------------------------------------------------------------ one pass
     def settings(self) -> PassSettings:
@@ -89,6 +96,7 @@ class ScenarioModels:
             wear_model=ps.wear_model,
             wear_strips=ps.wear_strips,
             local_normal=ps.local_normal,
+            track_damping=ps.track_damping,
         )
 
     def run_range(self, speed_m_s: float) -> tuple[float, float]:
@@ -98,15 +106,45 @@ class ScenarioModels:
         fe = self.track.fe
         L = float(fe.node_x_m[-1])
         length = speed_m_s * st.duration_s
-        x0 = st.x0_m if st.x0_m is not None else 0.5 * (L - length)
+        behind = self.window_length_m()
+        x0 = st.x0_m if st.x0_m is not None else 0.5 * (L - length + behind)
         margin = fe.params.boundary.length_m + 2 * fe.params.sleeper.spacing_m
-        if x0 < margin or x0 + length > L - margin:
+        if x0 - behind < margin or x0 + length > L - margin:
+            group = f" with the last axle {behind:.2f} m behind the first" if behind else ""
             raise ConfigError(
                 f"{self.scenario.path}: pass.duration_s = {st.duration_s} s at {speed_m_s} m/s runs {length:.2f} m from "
-                f"x0 = {x0:.2f} m, beyond the usable track [{margin:.2f}, {L - margin:.2f}] m (track {L:.1f} m, "
+                f"x0 = {x0:.2f} m{group}, beyond the usable track [{margin:.2f}, {L - margin:.2f}] m (track {L:.1f} m, "
                 f"absorbing ends {fe.params.boundary.length_m} m): add track bays or shorten the pass"
             )
         return x0, x0 + length
+
+    def with_vehicle(self, ref) -> ScenarioModels:
+        """These models with another vehicle file (a traffic entry's ``vehicle``), sharing the
+        wheelset, track and contact models."""
+        p, sets = self.scenario.ref(ref)
+        consist = _load_consist(p, sets)
+        if consist is not None and self.curve_geometry is not None:
+            raise ConfigError(
+                f"{self.scenario.path}: a traffic vehicle {p.name!r} is a bogie or train; curve: runs one wheelset"
+            )
+        veh = load_vehicle(p, sets) if consist is None else _lead_axle_vehicle(consist)
+        return replace(self, vehicle=veh, consist=consist, _curve_cache={})
+
+    def window_kind(self) -> str:
+        """'wheelset', 'bogie' or 'train'."""
+        if self.consist is None:
+            return "wheelset"
+        from ..vehicle.params import BogieParams
+
+        return "bogie" if isinstance(self.consist, BogieParams) else "train"
+
+    def window_length_m(self) -> float:
+        """How far the last axle of a track window runs behind its first [m] (0 for one wheelset)."""
+        if self.consist is None:
+            return 0.0
+        from .consist import consist_length_m
+
+        return consist_length_m(self.consist)
 
     def curve_setup(self, operating: OperatingParams | None = None):
         """The quasi-static curving of the scenario's curve at ``operating`` (cached), or None on tangent track."""
@@ -127,8 +165,16 @@ class ScenarioModels:
         return self._curve_cache[key]
 
     def pass_system(self, operating: OperatingParams | None = None) -> tuple[CoupledSystem, float]:
+        """The coupled system of one pass at ``operating`` and the leading contact's start x0 [m]:
+        a :class:`CoupledSystem` for one wheelset, a ``consist.ConsistSystem`` for a bogie or a train."""
         op = operating or operating_of(self.scenario)
         x0, x1 = self.run_range(op.speed_m_s)
+        if self.consist is not None:
+            from .consist import build_consist
+
+            cms = (ContactModel(self.contact_params), ContactModel(self.contact_params))
+            x_range = (x0 - self.window_length_m() - 0.05, x1 + 0.05)
+            return build_consist(self, self.consist, op, x_range, cms), x0
         curve = self.curve_setup(op)
         if curve is None:
             cms = (ContactModel(self.contact_params), ContactModel(self.contact_params))
@@ -160,6 +206,31 @@ class ScenarioModels:
 
     def initial_roughness(self) -> RoughnessProfile:
         return roughness_from_schema(self.scenario, self.scenario.schema.roughness, float(self.track.fe.node_x_m[-1]))
+
+
+def _load_consist(path, sets):
+    """BogieParams / TrainParams when the vehicle file is a bogie or a train, else None."""
+    from ..io.schema_bogie import load_bogie, load_train, vehicle_kind
+
+    kind = vehicle_kind(path)
+    if kind == "bogie":
+        return load_bogie(path, sets)
+    if kind == "train":
+        return load_train(path, sets)
+    return None
+
+
+def _lead_axle_vehicle(consist) -> VehicleParams:
+    """The leading axle of a bogie or train as a one-wheelset VehicleParams (its nominal share of
+    the bogie's weight): what the single-wheelset figures of a study (band limits, patch filter
+    at the static load) use."""
+    from ..vehicle.params import BogieParams
+
+    b = consist if isinstance(consist, BogieParams) else consist.vehicles[0].bogies[0]
+    return VehicleParams(
+        b.name, b.total_load_n / len(b.axles), b.box_half_span_m, b.primary_vertical, b.primary_lateral,
+        b.primary_longitudinal, b.gravity_m_s2, b.axles[0].drivetrain,
+    )  # fmt: skip
 
 
 def operating_of(sc: Scenario, speed_m_s=None, torque_nm=None) -> OperatingParams:

@@ -10,6 +10,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy as np
+
 from ..dynamics.assembly import CoupledSystem
 from ..dynamics.result import PassResult, WheelsetGeometry
 from ..dynamics.run import run_pass
@@ -51,7 +53,15 @@ def run_scenario_pass(
     :func:`~corrugation.dynamics.run.run_pass` and nothing is written. A failing recording
     (full disk, recorder error) is a warning and the pass goes on without it
     (:mod:`corrugation.io.recording`); with ``optional_outputs`` (the growth study's
-    recordings) so is a failure to write the other files of the pass."""
+    recordings) so is a failure to write the other files of the pass. A bogie or train
+    (``consist.ConsistSystem``) runs each of its windows; ``result`` is then a
+    ``consist.ConsistPassResult`` whose merged view is what is saved and recorded."""
+    from .consist import ConsistSystem
+
+    if isinstance(system, ConsistSystem):
+        return _run_consist(
+            system, roughness, x0, wear_law, out_dir, record, scenario, amplify, progress, optional_outputs
+        )
     if out_dir is None:
         return RecordedPass(run_pass(system, roughness, x0, wear_law, scenario=scenario, progress=progress))
     from ..io.mcap_recorder import McapRecorder
@@ -101,3 +111,87 @@ def run_scenario_pass(
     else:
         written = save()
     return RecordedPass(result, written, mcap_path)
+
+
+def _run_consist(cs, roughness, x0, wear_law, out_dir, record, scenario, amplify, progress, optional_outputs):
+    """A bogie's or a train's pass: every window runs, then the merged result (all wheelsets) is
+    saved and, when recording, replayed into the recorder (an observer of the merged samples)."""
+    from .consist import run_consist_pass
+
+    res = run_consist_pass(cs, roughness, x0, wear_law, scenario=scenario, progress=progress)
+    if out_dir is None:
+        return RecordedPass(res)
+    from ..io.mcap_recorder import McapRecorder
+    from ..io.pass_outputs import save_pass_outputs
+    from ..io.recording import GuardedObserver, guarded
+
+    out = Path(out_dir)
+    merged = res.merged
+    geometry = pass_geometry(cs.first)
+    if geometry is not None:
+        from dataclasses import replace
+
+        merged = replace(merged, info=replace(merged.info, geometry=geometry))
+        res.merged = merged
+    mcap_path = out / "pass.mcap" if record else None
+    if mcap_path is not None:
+
+        def make():
+            out.mkdir(parents=True, exist_ok=True)
+            return McapRecorder(mcap_path)
+
+        rec = GuardedObserver.create(make, f"the recording {mcap_path}")
+        try:
+            rec.on_start(merged.info)
+            rec.on_samples(merged_samples(merged))
+            rec.on_end(merged)
+        except BaseException:
+            rec.abort()
+            raise
+        if not rec.ok:
+            mcap_path = None
+        else:
+            from ..fileio import ordinary_mode
+
+            ordinary_mode(mcap_path)
+
+    def save() -> list[Path]:
+        out.mkdir(parents=True, exist_ok=True)
+        files = [merged.save(out)] + ([mcap_path] if mcap_path is not None else [])
+        return files + save_pass_outputs(merged, out, mcap_path, amplify=amplify)
+
+    written = (guarded(f"the pass outputs in {out}", save) or []) if optional_outputs else save()
+    return RecordedPass(res, written, mcap_path)
+
+
+def merged_samples(result: PassResult) -> dict:
+    """The observers' chunk of a whole PassResult (its sample fields)."""
+    keys = (
+        "t_s", "x_m", "normal_force_n", "fx_n", "fy_n", "mz_nm", "xi", "eta", "phi_1_m", "wheel_disp_m",
+        "rail_disp_m", "roughness_m", "q", "spin_perturbation_rad_s",
+    )  # fmt: skip
+    return {k: getattr(result, k) for k in keys}
+
+
+def wear_contributions(result, passes: float):
+    """(s [m], depth per passage (2, n_s) [m], passages) of every wheelset of a pass result: one
+    for a single wheelset, one per wheelset of a bogie or a train (each passes once per vehicle pass)."""
+    from .consist import ConsistPassResult
+
+    if isinstance(result, ConsistPassResult):
+        return [(r.wear_s_m, r.wear_depth_m, passes) for _, r in result.wheelset_results()]
+    return [(result.wear_s_m, result.wear_depth_m, passes)]
+
+
+def merged_result(result) -> PassResult:
+    """The PassResult of all contacts (a single wheelset's result is its own)."""
+    return getattr(result, "merged", result)
+
+
+def wear_of_pass(result):
+    """(s [m], depth per vehicle passage (2, n_s) [m]) of a pass: a bogie's or train's wheelsets
+    summed on the leading wheelset's grid (each counts once per vehicle passage)."""
+    parts = wear_contributions(result, 1.0)
+    s = parts[0][0]
+    depth = sum(np.array([np.interp(s, ws, d) for d in wd]) for ws, wd, _ in parts)
+    return s, depth

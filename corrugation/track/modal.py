@@ -107,6 +107,16 @@ class TrackModalModel:
         sr = self.shape_at(x_resp, rail_resp, direction)
         return full - sr @ (sf / self.omega2)
 
+    def point_residuals(self, x_m, rail, direction: str) -> np.ndarray:
+        """Own residual flexibility [m/N] at each x (n_x,): :meth:`static_residual` with the force
+        and the response at the same point, for many points in one multi-right-hand-side solve."""
+        x = np.atleast_1d(np.asarray(x_m, dtype=float))
+        block, lu = self._static_lu(direction)
+        h = self.fe.interpolation(x, rail, direction)[:, block]
+        full = np.einsum("ij,ji->i", h.toarray(), lu.solve(h.T.toarray()))
+        s = self.shape_at(x, rail, direction)
+        return full - np.einsum("ij,ij->i", s, s / self.omega2)
+
     def _static_lu(self, direction):
         import scipy.sparse.linalg as spla
 

@@ -23,6 +23,19 @@ class AxleParams:
 
 
 @dataclass(frozen=True)
+class SecondaryParams:
+    """Secondary suspension of a bogie: one spring-damper per side and direction at (0, ±half_span,
+    height) from the bogie centre on the rail plane [m], to the carbody. In a pass the carbody is
+    taken as inertial (its modes, ≤ 2 Hz, are far below a pass's frequencies)."""
+
+    vertical: SpringDamperAxis
+    lateral: SpringDamperAxis
+    longitudinal: SpringDamperAxis
+    half_span_m: float
+    height_m: float
+
+
+@dataclass(frozen=True)
 class BogieParams:
     """A bogie frame on its axles through the primary suspension, loaded by the carbody.
 
@@ -33,7 +46,9 @@ class BogieParams:
     [m]; ``wheel_half_span_m``: |y| of the wheel–rail contacts [m] (≈ 0.75 m);
     ``carbody_load_n``: the carbody's weight share on this bogie, through the secondary
     suspension at the pivot [N]; ``pivot_height_m``: height of the pivot (where the carbody's
-    longitudinal reaction acts) above the rail plane [m]; ``gravity_m_s2`` [m/s²].
+    longitudinal reaction acts) above the rail plane [m]; ``gravity_m_s2`` [m/s²];
+    ``secondary``: the secondary suspension (needed by a pass; the statics take the carbody
+    share as a force).
     """
 
     name: str
@@ -49,6 +64,12 @@ class BogieParams:
     carbody_load_n: float
     pivot_height_m: float
     gravity_m_s2: float = 9.81
+    secondary: SecondaryParams | None = None
+
+    @property
+    def driven(self) -> bool:
+        """Has at least one driven axle (a motor bogie)."""
+        return any(a.drivetrain is not None for a in self.axles)
 
     @property
     def wheelbase_m(self) -> float:
@@ -61,3 +82,32 @@ class BogieParams:
         """Weight on the rails: carbody share + frame + wheelsets [N]."""
         m = self.frame_mass_kg + sum(a.wheelset_mass_kg for a in self.axles)
         return self.carbody_load_n + m * self.gravity_m_s2
+
+
+@dataclass(frozen=True)
+class RailVehicleParams:
+    """One vehicle of a train: its two bogies (front, rear), the distance between their centres
+    and its length over the couplers [m]; the bogies sit symmetrically about the vehicle's centre."""
+
+    name: str
+    bogies: tuple[BogieParams, BogieParams]
+    bogie_centre_distance_m: float
+    length_m: float
+
+
+@dataclass(frozen=True)
+class TrainParams:
+    """A train: vehicles front to back, coupled end to end."""
+
+    name: str
+    vehicles: tuple[RailVehicleParams, ...]
+
+    def bogie_positions(self) -> list[tuple[BogieParams, float]]:
+        """(bogie, x of its centre [m]) front to back; x = 0 at the front coupler, negative behind."""
+        out, front = [], 0.0
+        for v in self.vehicles:
+            centre = front - v.length_m / 2
+            out.append((v.bogies[0], centre + v.bogie_centre_distance_m / 2))
+            out.append((v.bogies[1], centre - v.bogie_centre_distance_m / 2))
+            front -= v.length_m
+        return out

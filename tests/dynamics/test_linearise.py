@@ -184,10 +184,10 @@ def test_without_contact_eigenvalues_are_wheelset_and_track(standard):
     free = linearise(_with_consts(system, consts), x0, roughness_at(rough, x0), operating=lin.operating)
     tp = system.track
     lam_track = []
-    for idx in (tp.idx_z, tp.idx_y):
-        om, ze = tp.omega[idx], tp.zeta[idx]
-        root = om * np.sqrt(ze**2 - 1 + 0j)
-        lam_track += [-ze * om + root, -ze * om - root]
+    for idx, D in ((tp.idx_z, tp.D_z), (tp.idx_y, tp.D_y)):
+        n = len(idx)  # each direction's modal track [[0, I], [−Ω², −D]] on its own
+        A = np.block([[np.zeros((n, n)), np.eye(n)], [-np.diag(tp.omega[idx] ** 2), -D]])
+        lam_track.append(np.linalg.eigvals(A))
     expected = np.concatenate([system.wheelset.lam, *lam_track, np.zeros(4)])
     got = free.eigenvalues
     assert len(got) == len(expected)
@@ -252,6 +252,8 @@ def test_contact_resonance_of_rigid_wheelset_on_one_track_mode(parts):
             zeta=np.zeros(1),
             idx_z=np.array([0]),
             idx_y=np.zeros(0, dtype=int),
+            D_z=np.zeros((1, 1)),
+            D_y=np.zeros((0, 0)),
         ),
     )
     lin = linearise(system, parts[3])

@@ -8,7 +8,7 @@ import scipy.sparse.linalg as spla
 
 from corrugation.dynamics.checks import check_time_step
 from corrugation.dynamics.reference import reference_pass
-from corrugation.dynamics.run import PassStepper, run_pass
+from corrugation.dynamics.run import PassStepper, run_pass, steady_loads
 from corrugation.dynamics.steady import steady_state
 from corrugation.errors import IntegrationError
 from corrugation.io.schema_track import load_track
@@ -130,7 +130,7 @@ def test_linear_coupling_matches_receptances(small_wheelset, dense_track, rotati
     r / |α_wheel + α_contact + α_rail| at f = v/λ. α_wheel: the rotating (or non-rotating)
     wheelset receptance from frf.receptance, coupled with the axle-box springs; α_contact =
     1/k_Hertz at the static load; α_rail: the track receptance R(L,L) + R(L,R) of the same
-    modal model (diagonal damping, static correction), averaged over the contact position
+    modal model (its full modal damping matrix, static correction), averaged over the contact position
     within a bay (a point receptance is 1.5 % off at 400 Hz). The response to the roughness is the
     difference with a smooth-rail run (removes the sleeper-passing response of the 0.15 m
     supports); wavelengths avoid the sleeper-passing harmonics. Issue tolerance: 3 %;
@@ -168,8 +168,8 @@ def test_linear_coupling_matches_receptances(small_wheelset, dense_track, rotati
         xs = x0 + 0.5 * v * T + 0.15 * np.arange(8) / 8
         hr = np.mean(
             [
-                tm.receptance([f], x, x, "left", "left", "z", diagonal=True, residual=True)[0]
-                + tm.receptance([f], x, x, "right", "left", "z", diagonal=True, residual=True)[0]
+                tm.receptance([f], x, x, "left", "left", "z", residual=True)[0]
+                + tm.receptance([f], x, x, "right", "left", "z", residual=True)[0]
                 for x in xs
             ]
         )
@@ -196,7 +196,11 @@ def test_energy_balance_without_damping(small_wheelset, small_track):
     The residual after 0.05 s must stay below 1e-3 of the energy exchanged (second-order,
     non-symplectic scheme: drift ∝ dt²)."""
     ws = replace(small_wheelset, damping_ratio=np.zeros_like(small_wheelset.damping_ratio))
-    tm = replace(small_track, damping_ratio=np.zeros_like(small_track.damping_ratio))
+    tm = replace(
+        small_track,
+        damping_ratio=np.zeros_like(small_track.damping_ratio),
+        damping_matrix=np.zeros_like(small_track.damping_matrix),
+    )
     veh = replace(
         VEHICLE,
         vertical=replace(VEHICLE.vertical, damping_ns_m=0.0),
@@ -221,7 +225,7 @@ def test_energy_balance_without_damping(small_wheelset, small_track):
     w, tp = system.wheelset, system.track
     nq = len(w.q_index)
     K = -w.A[nq:, :nq][w.q_index]
-    b = stepper.b0[nq:][w.q_index]
+    b = steady_loads(system, stepper.steady)[nq:][w.q_index]
     om2 = tp.omega[tp.idx_z] ** 2
     C = system.contact.models[0].hertz_constant_n_m1_5
 
@@ -229,13 +233,14 @@ def test_energy_balance_without_damping(small_wheelset, small_track):
         X = stepper.wheelset_state()
         q, qd = X[:nq], X[nq:]
         e_w = 0.5 * qd @ qd + 0.5 * q @ K @ q - b @ q
-        e_t = 0.5 * np.sum(stepper.Sz[1] ** 2 + om2 * stepper.Sz[0] ** 2)
+        eta, eta_dot = stepper.track_state("z")
+        e_t = 0.5 * np.sum(eta_dot**2 + om2 * eta**2)
         x = x0 + stepper.V * stepper.done * stepper.h
         sz = np.array([tm.shape_at(x, r, "z")[tp.idx_z] for r in system.contact.rails])
         u = np.array([w.C[6 * c + 2] @ X for c in range(2)])
-        delta = np.maximum(sz @ stepper.Sz[0] - u, 0.0)
+        delta = np.maximum(sz @ eta - u, 0.0)
         e_h = np.sum(0.4 * C * delta**2.5)
-        slope = np.array([tm.shape_dx_at(x, r, "z")[tp.idx_z] for r in system.contact.rails]) @ stepper.Sz[0]
+        slope = np.array([tm.shape_dx_at(x, r, "z")[tp.idx_z] for r in system.contact.rails]) @ eta
         power = np.sum(stepper.F[[2, 5]] * stepper.V * slope)
         return e_w + e_t + e_h, power
 

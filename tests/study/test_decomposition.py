@@ -111,7 +111,8 @@ def test_a_rigid_track_has_no_vertical_track_path(decomposed, tmp_path):
     """Independent check of the path labels: with the track's vertical stiffness raised 1000-fold
     (pads, ballast, rail E and G) the rail moves 1.4 % as much as the roughness under the wheel,
     so the vertical-track path falls below 5 % of the band's largest path, where on the standard
-    track it is at least 10 % of it in every band (measured ≥ 19.7 %, ≤ 1.1 % stiff)."""
+    track it is at least 10 % of it in every band of 20 mm and longer (measured ≥ 12.6 %, ≤ 1.2 %
+    stiff; at 16 mm, 1.9 kHz, the standard rail hardly moves either: 1.5–5 %)."""
     out, _ = decomposed
     stiff = [
         "--set",
@@ -125,11 +126,15 @@ def test_a_rigid_track_has_no_vertical_track_path(decomposed, tmp_path):
     ]
     assert main(["growth-rate", TINY, "--decompose", "--out", str(tmp_path), "--per-band", "1"] + stiff + FAST) == 0
 
-    def ratios(path):
-        bands = _by_band(_rows(path / "growth_decomposition.csv"), paths=True).values()
-        return [abs(p[PATH_PREFIX + "vertical_track"]) / max(map(abs, p.values())) for _, p in bands]
+    def ratios(path, shortest_m=0.0):
+        bands = _by_band(_rows(path / "growth_decomposition.csv"), paths=True)
+        return [
+            abs(p[PATH_PREFIX + "vertical_track"]) / max(map(abs, p.values()))
+            for key, (_, p) in bands.items()
+            if float(key[1]) >= shortest_m
+        ]
 
-    assert min(ratios(out)) > 0.10
+    assert min(ratios(out, 0.019)) > 0.10
     assert max(ratios(tmp_path)) < 0.05
 
 

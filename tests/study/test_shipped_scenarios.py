@@ -12,6 +12,7 @@ from corrugation.cli import main
 from corrugation.io.schema_contact import load_contact
 from corrugation.io.schema_scenario import load_scenario
 from corrugation.io.schema_track import load_track
+from corrugation.io.schema_bogie import load_any_vehicle
 from corrugation.io.schema_vehicle import load_vehicle
 from corrugation.io.schema_wear import load_wear
 from corrugation.io.schema_wheelset import load_wheelset
@@ -22,7 +23,7 @@ LOADERS = {
     "wheelset": load_wheelset,
     "track": load_track,
     "contact": load_contact,
-    "vehicle": load_vehicle,
+    "vehicle": load_any_vehicle,  # one wheelset, a bogie or a train
     "wear": load_wear,
 }
 
@@ -38,6 +39,14 @@ def test_shipped_scenario_and_its_configs_load(path):
         if key == "wheelset" and sc.schema.wheelset_model == "solid3d":
             continue  # imported 3-D modes: checked by tests/wheelset
         loader(cfg, overrides)
+
+
+VEHICLES = sorted((ROOT / "configs" / "vehicles").glob("*.yaml"))
+
+
+@pytest.mark.parametrize("path", VEHICLES, ids=[p.name for p in VEHICLES])
+def test_shipped_vehicle_files_load(path):
+    assert load_any_vehicle(path) is not None
 
 
 @pytest.mark.parametrize("v", [25, 32, 40])

@@ -1,0 +1,455 @@
+"""Compiled stepping kernel of a pass with several wheelsets on one track (numba).
+
+The scheme of ``kernel`` (exponential first-order-hold propagators for every linear part, an
+implicit chord-Newton solve of the contact forces at the end of the step) for W wheelsets of
+two contacts each, running at fixed distances ``offset_m`` behind the leading one
+(contact of wheelset w at x − d_w), on one modal two-rail track:
+
+* the track's modal state carries the interaction between the wheelsets: its free response
+  takes the forces of all 2W contacts, and the step compliance between every pair of contacts
+  (Σ_k s_k(x_a) s_k(x_b) G2_k) enters the implicit solve, which is therefore the exact
+  coupled solve of all 6W forces. Its Newton uses a block-diagonal (per-wheelset 6×6)
+  chord Jacobian: the cross-wheelset compliance through the track within one step is
+  orders of magnitude below the Hertz compliance, so the block iteration converges as fast;
+* the bogie frames couple their wheelsets through the primary suspension, *explicitly*: each
+  wheelset's journal-force input (the frame's part of the axle-box spring and damper forces)
+  varies linearly over the step to an extrapolated end value, then each frame (its own
+  diagonalised first-order system, inputs the journal motion of its wheelsets) is stepped with
+  the wheelsets' actual motion and gives the journal forces of the next step. The coupling is
+  at the suspension frequencies (≤ 100 Hz, ωh ≤ 10⁻²), so the staggering is second-order
+  accurate and stable (``docs/theory/vehicles.md``). A wheelset of frame index −1 hangs on a
+  fixed frame (the single-wheelset pass).
+
+The single-wheelset pass is W = 1 without a frame. Status codes as in ``kernel``.
+
+Per wheelset the wheelset outputs (rows of ``Cw``) are: 6 per contact (u_x, u_y, u_z, v_x,
+v_y, v_z) for the two contacts, δΩ, yaw rate, then the journal motion (u of the two
+journals × 3 directions, then their velocities); the wheelset's input columns (``Bt``) are the
+6 contact forces, then the 6 journal forces (journal 0 x, y, z, journal 1 x, y, z).
+"""
+
+from __future__ import annotations
+
+import math
+from collections import namedtuple
+
+import numpy as np
+from numba import njit
+
+from .contact_law import ETA0C, N_FILTERED, N_POLES, PHI0, TRANSIENT, XI0
+from .kernel import _contact_law, _element, _interp_uniform, _quantities, _solve_small
+
+#: Stacked wheelset propagators, W wheelsets padded to m states: E, P1, P2 (W, m), Bt (W, m, 12),
+#: b0t (W, m), Cw (W, n_out, m), Sw (W, n_out, 6) output compliance of the contact forces,
+#: offset (W,) [m] distance behind the leading wheelset, wjs (W, 12) the steady journal motion.
+MultiWheelsetArrays = namedtuple("MultiWheelsetArrays", "E P1 P2 Bt b0t Cw Sw offset wjs")
+#: Track, complex modes per direction (``assembly.TrackDirection``): Ez, P12z, P2z (n_hz,) step
+#: propagators (e^{λh}, h(φ1 − φ2), hφ2), beta_z, gam_z (2, n_elem, 4, n_hz) input and displacement
+#: coefficients; the same for y with gamv_y (velocity, what the creepage sees) and gamu_y
+#: (displacement, sampled); node_x (n_nodes,) [m]; static correction res_z (W, 2, n_r) [m/N] of
+#: each wheelset's contacts on the grid res_x0 + i·res_dx (at x − d_w).
+MultiTrackArrays = namedtuple(
+    "MultiTrackArrays", "Ez P12z P2z Ey P12y P2y node_x beta_z gam_z beta_y gamv_y gamu_y res_x0 res_dx res_z"
+)
+#: Contact: consts (2W, N_CONSTS), eta0 (W,) steady lateral creepage offsets, f_limit [N], fit.
+MultiContactArrays = namedtuple("MultiContactArrays", "consts eta0 f_limit fit")
+#: Frames (n_f ≥ 1 rows, unused when no wheelset has a frame): Ef, P1f, P2f (n_f, mf),
+#: Btf (n_f, mf, 12 W) input of the journal motion of every wheelset (zero for the others'),
+#: Cf (n_f, 6 W, mf) journal forces on every wheelset, frame_of (W,) int64 (−1: fixed frame).
+FrameArrays = namedtuple("FrameArrays", "Ef P1f P2f Btf Cf frame_of")
+#: State (in place): Z (W, m), Zz, Zy (n_h,) complex track modal states, F, F_prev, fss (6W), n_iter (1,), xf (2W, N_FILTERED,
+#: N_POLES), uf (2W, N_FILTERED), Zf_frame (n_f, mf) frame modal states, fj, fj_prev (W, 6)
+#: journal forces now and a step before, wj (W, 12) journal motion perturbation now.
+MultiState = namedtuple("MultiState", "Z Zz Zy F F_prev fss n_iter xf uf Zfr fj fj_prev wj")
+#: Samples: t, x (n,) leading contact position, F, aux (n, 6W), creep, uw, ur (n, 2W, 3),
+#: rough (n, 2W), Z (n, W, m), w (n, W, n_out), fj (n, W, 6) journal forces from the frames.
+MultiSamples = namedtuple("MultiSamples", "t x F aux creep uw ur rough Z w fj")
+
+OUT_W = 6
+N_JOURNAL = 12  # journal outputs per wheelset: u (2 × 3), v (2 × 3)
+FAST = dict(cache=True, nogil=True, fastmath={"nsz", "arcp", "contract", "afn", "reassoc"})
+
+
+@njit(**FAST)
+def _cubic(c, rl, e, xi, k):
+    return c[rl, e, 0, k] + xi * (c[rl, e, 1, k] + xi * (c[rl, e, 2, k] + xi * c[rl, e, 3, k]))
+
+
+@njit(**FAST)
+def _track_free_project(E, P12, P2, Zt, beta, gam, es, xis, b_old, f_old, f_pred, Zf, b_new, g_new, proj, comp, gbuf):
+    """Per-mode sweep of one direction's complex track modes for all 2W contacts (contact p =
+    2w + rail): free response Zf = E z + (P1 − P2) u_n with the old input u_n = −Σ β_p(x_n) F_p,
+    the inputs β and outputs γ at the new positions (to ``b_new``, ``g_new``), the outputs with
+    every contact's force at its prediction ``f_pred``, proj (2W,) = Re Σ γ_p (Zf + P2 u_pred),
+    and the step compliance between the two contacts of each wheelset comp (2W, 2) =
+    −Re Σ γ_p P2 β_q, q = 2w + j (the implicit solve corrects the own wheelset's prediction)."""
+    nc = len(f_old)
+    for p in range(nc):
+        proj[p] = 0.0
+        comp[p, 0] = 0.0
+        comp[p, 1] = 0.0
+    for k in range(len(Zt)):
+        u = 0.0 + 0.0j
+        for p in range(nc):
+            u -= b_old[p, k] * f_old[p]
+        zf = E[k] * Zt[k] + P12[k] * u
+        Zf[k] = zf
+        p2 = P2[k]
+        up = 0.0 + 0.0j
+        for p in range(nc):
+            rl = p % 2
+            e = es[p // 2]
+            xi = xis[p // 2]
+            bv = _cubic(beta, rl, e, xi, k)
+            gv = _cubic(gam, rl, e, xi, k)
+            b_new[p, k] = bv
+            g_new[p, k] = gv
+            gbuf[p] = gv
+            up -= bv * f_pred[p]
+        zp = zf + p2 * up
+        for p in range(nc):
+            gv = gbuf[p]
+            proj[p] += gv.real * zp.real - gv.imag * zp.imag
+            gp = gv * p2
+            q0 = p - p % 2
+            b0 = b_new[q0, k]
+            b1 = b_new[q0 + 1, k]
+            comp[p, 0] -= gp.real * b0.real - gp.imag * b0.imag
+            comp[p, 1] -= gp.real * b1.real - gp.imag * b1.imag
+
+
+@njit(**FAST)
+def _track_update(P2, Zt, Zf, b_new, f_new):
+    nc = len(f_new)
+    for k in range(len(Zt)):
+        u = 0.0 + 0.0j
+        for p in range(nc):
+            u -= b_new[p, k] * f_new[p]
+        Zt[k] = Zf[k] + P2[k] * u
+
+
+@njit(**FAST)
+def _track_output(c, rl, e, xi, Zt):
+    """Re Σ_k c_k(x) z_k: a rail output (displacement or velocity, by the coefficients ``c``)."""
+    acc = 0.0
+    for k in range(len(Zt)):
+        v = _cubic(c, rl, e, xi, k)
+        acc += v.real * Zt[k].real - v.imag * Zt[k].imag
+    return acc
+
+
+@njit(**FAST)
+def _re_dot(C, Z):
+    acc = 0.0
+    for k in range(len(Z)):
+        acc += C[k].real * Z[k].real - C[k].imag * Z[k].imag
+    return acc
+
+
+@njit(**FAST)
+def run_multi(n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, roughness, frames, state, samples):
+    """Advance ``n_steps`` of h [s] at V [m/s] from t0 [s]; leading contacts at x0 + V t, wheelset w
+    at x0 + V t − offset[w]. Arguments as the named tuples above (``roughness``:
+    ``kernel.RoughnessArrays``). Returns (status, steps done)."""
+    E, P1, P2, Bt, b0t, Cw, Sw, offset, wjs = wheelsets
+    Ez, P12z, P2z, Ey, P12y, P2y, node_x, beta_z, gam_z, beta_y, gamv_y, gamu_y, res_x0, res_dx, res_z = track
+    consts, eta0, f_limit, fit = contact
+    rough_s0, rough_ds, rough = roughness
+    Ef, P1f, P2f, Btf, Cf, frame_of = frames
+    Z, Zz, Zy, F, F_prev, fss, n_iter, xf, uf, Zfr, fj, fj_prev, wj = state
+    o_t, o_x, o_F, o_aux, o_creep, o_uw, o_ur, o_rough, o_Z, o_w, o_fj = samples
+    W, m = E.shape
+    nc = 2 * W
+    nf = 6 * W
+    ny8 = 8 * W
+    nz, ny = len(Zz), len(Zy)
+    n_out = Cw.shape[1]
+    i_yaw, i_j = 13, 14  # wheelset output rows (module docstring): yaw rate, first journal row
+    n_fr, mf = Ef.shape
+    any_frame = False
+    for w in range(W):
+        if frame_of[w] >= 0:
+            any_frame = True
+    bz = np.empty((nc, nz), dtype=np.complex128)
+    by = np.empty((nc, ny), dtype=np.complex128)
+    bz_old = np.empty((nc, nz), dtype=np.complex128)
+    by_old = np.empty((nc, ny), dtype=np.complex128)
+    gz = np.empty((nc, nz), dtype=np.complex128)
+    gy = np.empty((nc, ny), dtype=np.complex128)
+    Zfz = np.empty(nz, dtype=np.complex128)
+    Zfy = np.empty(ny, dtype=np.complex128)
+    gbuf = np.empty(nc, dtype=np.complex128)
+    Zf = np.empty((W, m), dtype=np.complex128)
+    ywf = np.empty((W, n_out))
+    projz = np.empty(nc)
+    projy = np.empty(nc)
+    compz = np.empty((nc, 2))
+    compy = np.empty((nc, 2))
+    f_old_z = np.empty(nc)
+    f_old_y = np.empty(nc)
+    f_pred_z = np.empty(nc)
+    f_pred_y = np.empty(nc)
+    Fp = np.empty(nf)
+    f_new_z = np.empty(nc)
+    f_new_y = np.empty(nc)
+    es = np.empty(W, dtype=np.int64)
+    xis = np.empty(W)
+    rz = np.empty(nc)
+    rres = np.empty(nc)
+    y = np.empty(ny8)
+    yf = np.empty(ny8)
+    ysave = np.empty(8)
+    Sblk = np.empty((W, 8, 6))
+    Fn = np.empty(nf)
+    Ft = np.empty(nf)
+    Ftmp = np.empty(6)
+    aux = np.empty(nf)
+    auxt = np.empty(6)
+    res = np.empty(6)
+    dxv = np.empty(6)
+    J = np.empty((6, 6))
+    Jf = np.empty((W, 6, 6))
+    xf_new = np.empty_like(xf)
+    xf_tmp = np.empty((2, xf.shape[1], xf.shape[2]))
+    fj_pred = np.empty(6)
+    wj_new = np.empty((W, N_JOURNAL))
+    ZF_new = np.empty(mf, dtype=np.complex128)
+    have_jac = False
+    P12 = P1 - P2
+    Pb = P1 * b0t
+    x_start = x0 + V * t0
+    for w in range(W):
+        e0, xi0 = _element(node_x, x_start - offset[w])
+        for rr in range(2):
+            for k in range(nz):
+                bz_old[2 * w + rr, k] = _cubic(beta_z, rr, e0, xi0, k)
+            for k in range(ny):
+                by_old[2 * w + rr, k] = _cubic(beta_y, rr, e0, xi0, k)
+    ns = 0
+    for step in range(n_steps):
+        t1 = t0 + (step + 1) * h
+        x1 = x0 + V * t1
+        for w in range(W):
+            xw = x1 - offset[w]
+            if xw < node_x[0] or xw > node_x[-1]:
+                return 4, step
+            es[w], xis[w] = _element(node_x, xw)
+        # ---- wheelsets: free response with F_n and the journal forces (first-order hold to the
+        # extrapolated end value; the contact forces' end value is added after the solve)
+        for w in range(W):
+            for j in range(6):
+                fj_pred[j] = 2.0 * fj[w, j] - fj_prev[w, j]
+            for k in range(m):
+                u = 0.0 + 0.0j
+                for j in range(6):
+                    u += Bt[w, k, j] * F[6 * w + j]
+                uj0 = 0.0 + 0.0j
+                uj1 = 0.0 + 0.0j
+                if frame_of[w] >= 0:
+                    for j in range(6):
+                        uj0 += Bt[w, k, 6 + j] * fj[w, j]
+                        uj1 += Bt[w, k, 6 + j] * fj_pred[j]
+                Zf[w, k] = E[w, k] * Z[w, k] + P12[w, k] * (u + uj0) + P2[w, k] * uj1 + Pb[w, k]
+            for r in range(i_j):
+                ywf[w, r] = _re_dot(Cw[w, r], Zf[w])
+        # ---- track: one free response with all old forces; the outputs with every force at its
+        # linear prediction, the implicit solve then corrects each wheelset's own (the coupling of
+        # two wheelsets through the rail within one step is second order in h: module docstring)
+        for j in range(nf):
+            Fp[j] = 2.0 * F[j] - F_prev[j]
+            if j % 3 == 2 and Fp[j] < 0.0:
+                Fp[j] = 0.0
+        for p in range(nc):
+            f_old_z[p] = F[3 * p + 2]
+            f_old_y[p] = F[3 * p + 1]
+            f_pred_z[p] = Fp[3 * p + 2]
+            f_pred_y[p] = Fp[3 * p + 1]
+        _track_free_project(
+            Ez, P12z, P2z, Zz, beta_z, gam_z, es, xis, bz_old, f_old_z, f_pred_z, Zfz, bz, gz, projz, compz, gbuf
+        )
+        _track_free_project(
+            Ey, P12y, P2y, Zy, beta_y, gamv_y, es, xis, by_old, f_old_y, f_pred_y, Zfy, by, gy, projy, compy, gbuf
+        )
+        for w in range(W):
+            xw = x1 - offset[w]
+            for c in range(2):
+                rz[2 * w + c] = _interp_uniform(rough_s0, rough_ds, rough[c], xw)
+                rres[2 * w + c] = _interp_uniform(res_x0, res_dx, res_z[w, c], xw)
+        # ---- contact quantities y = y_free + S_w·(F_w − F_w,pred) per wheelset: S_w its own compliance
+        # (wheelset and track), y_free its outputs with the rail at every force's prediction
+        for w in range(W):
+            for c in range(2):
+                p = 2 * w + c
+                base = OUT_W * c
+                r4 = 4 * c
+                for j in range(6):
+                    q = j // 3
+                    cz = compz[p, q] if j % 3 == 2 else 0.0
+                    cy = compy[p, q] if j % 3 == 1 else 0.0
+                    if j % 3 == 2 and q == c:
+                        cz -= rres[p]
+                    d, xi, et, ph = _quantities(
+                        Sw[w, base + 2, j], Sw[w, base + 3, j], Sw[w, base + 4, j], cz, cy, 0.0,
+                        Sw[w, i_yaw, j], V, 0.0, 0.0, 0.0,
+                    )  # fmt: skip
+                    Sblk[w, r4, j] = d
+                    Sblk[w, r4 + 1, j] = xi
+                    Sblk[w, r4 + 2, j] = et
+                    Sblk[w, r4 + 3, j] = ph
+                # the track part of the outputs was taken at the predicted forces: remove it here
+                # (the implicit part S_w F adds it back at the solved forces)
+                tz = 0.0
+                ty = 0.0
+                for j in range(2):
+                    tz -= compz[p, j] * Fp[6 * w + 3 * j + 2]
+                    ty -= compy[p, j] * Fp[6 * w + 3 * j + 1]
+                d, xi, et, ph = _quantities(
+                    ywf[w, base + 2], ywf[w, base + 3], ywf[w, base + 4], projz[p] + tz, projy[p] + ty, rz[p],
+                    ywf[w, i_yaw], V, consts[p, XI0], eta0[w] + consts[p, ETA0C], consts[p, PHI0],
+                )  # fmt: skip
+                yf[4 * p] = d
+                yf[4 * p + 1] = xi
+                yf[4 * p + 2] = et
+                yf[4 * p + 3] = ph
+        for r in range(ny8):
+            if not math.isfinite(yf[r]):
+                return 1, step
+        # ---- chord-Newton on all forces with the per-wheelset block Jacobian
+        if step % 64 == 0:
+            have_jac = False
+        for j in range(nf):
+            Fn[j] = Fp[j]
+        converged = False
+        for it in range(40):
+            for w in range(W):
+                for r in range(8):
+                    acc = yf[8 * w + r]
+                    for j in range(6):
+                        acc += Sblk[w, r, j] * Fn[6 * w + j]
+                    y[8 * w + r] = acc
+            scale = 1.0
+            err = 0.0
+            for w in range(W):
+                _contact_law(
+                    y[8 * w : 8 * w + 8], F[6 * w : 6 * w + 6], fss[6 * w : 6 * w + 6], consts[2 * w : 2 * w + 2],
+                    h, V, fit, xf[2 * w : 2 * w + 2], uf[2 * w : 2 * w + 2], Ft[6 * w : 6 * w + 6],
+                    aux[6 * w : 6 * w + 6], xf_new[2 * w : 2 * w + 2],
+                )  # fmt: skip
+            for j in range(nf):
+                scale = max(scale, abs(Ft[j]))
+                err = max(err, abs(Fn[j] - Ft[j]))
+            n_iter[0] += 1
+            if err <= 1e-7 * scale:
+                converged = True
+                break
+            recompute = not have_jac or it >= 2
+            have_jac = True
+            for w in range(W):
+                o6 = 6 * w
+                if recompute:
+                    for j in range(6):
+                        dF = 1e-7 * max(abs(Fn[o6 + j]), 1.0)
+                        for r in range(8):
+                            ysave[r] = y[8 * w + r] + Sblk[w, r, j] * dF
+                        _contact_law(
+                            ysave, F[o6 : o6 + 6], fss[o6 : o6 + 6], consts[2 * w : 2 * w + 2], h, V, fit,
+                            xf[2 * w : 2 * w + 2], uf[2 * w : 2 * w + 2], Ftmp, auxt, xf_tmp,
+                        )  # fmt: skip
+                        for r in range(6):
+                            Jf[w, r, j] = (1.0 if r == j else 0.0) - (Ftmp[r] - Ft[o6 + r]) / dF
+                for r in range(6):
+                    for j in range(6):
+                        J[r, j] = Jf[w, r, j]
+                    res[r] = Ft[o6 + r] - Fn[o6 + r]
+                _solve_small(J, res, dxv)
+                for j in range(6):
+                    Fn[o6 + j] += dxv[j]
+        if not converged:
+            return 2, step
+        for j in range(nf):
+            if not math.isfinite(Fn[j]):
+                return 1, step
+            if abs(Fn[j]) > f_limit:
+                return 3, step
+        # ---- accept: wheelsets, track, forces, filter states
+        for w in range(W):
+            for k in range(m):
+                u = 0.0 + 0.0j
+                for j in range(6):
+                    u += Bt[w, k, j] * Fn[6 * w + j]
+                Z[w, k] = Zf[w, k] + P2[w, k] * u
+        for p in range(nc):
+            f_new_z[p] = Fn[3 * p + 2]
+            f_new_y[p] = Fn[3 * p + 1]
+        _track_update(P2z, Zz, Zfz, bz, f_new_z)
+        _track_update(P2y, Zy, Zfy, by, f_new_y)
+        for j in range(nf):
+            F_prev[j] = F[j]
+            F[j] = Fn[j]
+            fss[j] = aux[j]
+        for p in range(nc):
+            if consts[p, TRANSIENT] > 0.5:
+                uf[p, 0] = Ft[3 * p + 2]
+                for j in range(1, N_FILTERED):
+                    uf[p, j] = y[4 * p + j]
+                for j in range(N_FILTERED):
+                    for i in range(N_POLES):
+                        xf[p, j, i] = xf_new[p, j, i]
+        # ---- frames: stepped with the wheelsets' actual journal motion, give the next journal forces
+        if any_frame:
+            for w in range(W):
+                for r in range(N_JOURNAL):
+                    wj_new[w, r] = _re_dot(Cw[w, i_j + r], Z[w]) - wjs[w, r]
+            for fr in range(n_fr):
+                for k in range(mf):
+                    u0 = 0.0 + 0.0j
+                    u1 = 0.0 + 0.0j
+                    for w in range(W):
+                        if frame_of[w] == fr:
+                            for r in range(N_JOURNAL):
+                                b = Btf[fr, k, N_JOURNAL * w + r]
+                                u0 += b * wj[w, r]
+                                u1 += b * wj_new[w, r]
+                    ZF_new[k] = Ef[fr, k] * Zfr[fr, k] + (P1f[fr, k] - P2f[fr, k]) * u0 + P2f[fr, k] * u1
+                for k in range(mf):
+                    Zfr[fr, k] = ZF_new[k]
+            for w in range(W):
+                for r in range(N_JOURNAL):
+                    wj[w, r] = wj_new[w, r]
+                fr = frame_of[w]
+                for j in range(6):
+                    fj_prev[w, j] = fj[w, j]
+                    fj[w, j] = _re_dot(Cf[fr, 6 * w + j], Zfr[fr]) if fr >= 0 else 0.0
+        bz, bz_old = bz_old, bz
+        by, by_old = by_old, by
+        if (step + 1) % sample_every == 0 and ns < len(o_t):
+            o_t[ns] = t1
+            o_x[ns] = x1
+            for j in range(nf):
+                o_F[ns, j] = Fn[j]
+                o_aux[ns, j] = aux[j]
+            for w in range(W):
+                for r in range(n_out):
+                    o_w[ns, w, r] = _re_dot(Cw[w, r], Z[w])
+                for k in range(m):
+                    o_Z[ns, w, k] = Z[w, k]
+                    if not (math.isfinite(Z[w, k].real) and math.isfinite(Z[w, k].imag)):
+                        return 1, step
+                for j in range(6):
+                    o_fj[ns, w, j] = fj[w, j]
+                for c in range(2):
+                    p = 2 * w + c
+                    o_creep[ns, p, 0] = y[4 * p + 1]
+                    o_creep[ns, p, 1] = y[4 * p + 2]
+                    o_creep[ns, p, 2] = y[4 * p + 3]
+                    o_rough[ns, p] = rz[p]
+                    for a in range(3):
+                        o_uw[ns, p, a] = o_w[ns, w, OUT_W * c + a]
+                    o_ur[ns, p, 0] = 0.0
+                    o_ur[ns, p, 1] = _track_output(gamu_y, c, es[w], xis[w], Zy)
+                    acc_z = 0.0
+                    for k in range(nz):
+                        acc_z += gz[p, k].real * Zz[k].real - gz[p, k].imag * Zz[k].imag
+                    o_ur[ns, p, 2] = acc_z - rres[p] * Fn[3 * p + 2]
+            ns += 1
+    return 0, n_steps

@@ -337,17 +337,21 @@ def build_track_part(
         if len(idx_y)
         else np.zeros((2, len(tm.fe.node_x_m) - 1, 4, 0))
     )
-    # static correction (residual flexibility of the truncated modes) on a grid over the run: 8
-    # points per element (it is a degree-6 polynomial in each element; 2 per element erred by 4 %)
+    # static correction (residual flexibility of the truncated modes) at the rail nodes over the
+    # run, linear in between: at the nodes the beam FE's point flexibility is exact; inside an
+    # element it dips by ~1.5 % (cubic interpolation), a discretisation ripple that, followed,
+    # would excite the pass at the element-passing frequency V/Δx
     lo, hi = x_range
     nodes = tm.fe.node_x_m
-    dx = float(np.min(np.diff(nodes))) / 8.0
-    start = nodes[max(int(np.searchsorted(nodes, lo)) - 1, 0)]
-    res_x = start + dx * np.arange(int(np.ceil((hi - start) / dx)) + 2)
+    i0 = max(int(np.searchsorted(nodes, lo)) - 1, 0)
+    i1 = min(int(np.searchsorted(nodes, hi)) + 1, len(nodes) - 1)
+    res_x = nodes[i0 : i1 + 1]
+    if not np.allclose(np.diff(res_x), res_x[1] - res_x[0], rtol=1e-9):
+        raise ModelError(f"the rail elements over the run [{lo:.3f}, {hi:.3f}] m are not uniform: the pass needs them so")
     res_z = np.zeros((2, len(res_x)))
     if static_correction:
         for i, rail in enumerate(rails):
-            res_z[i] = tm.point_residuals(np.minimum(res_x, nodes[-1]), rail, "z")
+            res_z[i] = tm.point_residuals(res_x, rail, "z")
     D = tm.damping_matrix if damping == "full" else np.diag(np.diag(tm.damping_matrix))
     D_z, D_y = D[np.ix_(idx_z, idx_z)], D[np.ix_(idx_y, idx_y)]
     cz = _track_direction(omega[idx_z], D_z, coef_z)

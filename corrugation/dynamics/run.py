@@ -192,22 +192,16 @@ def run_pass_stepped(
     info = pass_info(system, n_steps, x0, scenario, geometry)
     for ob in observers:
         ob.on_start(info)
-    bar = _progress(n_steps, progress)
     t_setup = time.perf_counter() - t_wall
-    t_step = 0.0
-    chunk_steps = max(st.sample_every, chunk_steps - chunk_steps % st.sample_every)
-    while stepper.done < n_steps:
-        k = min(chunk_steps, n_steps - stepper.done)
-        first = stepper.sampled
-        t0 = time.perf_counter()
-        new = stepper.advance(k)
-        t_step += time.perf_counter() - t0
-        if observers and new:
-            chunk = _chunk(system, kernel.Samples(*(arr[first : first + new] for arr in stepper.out)))
-            for ob in observers:
-                ob.on_samples(chunk)
-        bar.update(k)
-    bar.close()
+    t_step = step_through(
+        stepper,
+        n_steps,
+        st.sample_every,
+        observers,
+        lambda sl: _chunk(system, kernel.Samples(*sl)),
+        progress,
+        chunk_steps,
+    )
     info.extra.update(
         setup_time_s=t_setup,
         stepping_time_s=t_step,
@@ -221,6 +215,28 @@ def run_pass_stepped(
     for ob in observers:
         ob.on_end(result)
     return result, stepper
+
+
+def step_through(stepper, n_steps: int, sample_every: int, observers, make_chunk, progress: bool, chunk_steps: int):
+    """Advance ``stepper`` to ``n_steps`` in chunks of about ``chunk_steps`` (a multiple of
+    ``sample_every``), handing each chunk's new samples — ``make_chunk(slices of stepper.out)`` —
+    to the observers between chunks; returns the stepping wall time [s]."""
+    bar = _progress(n_steps, progress)
+    t_step = 0.0
+    chunk_steps = max(sample_every, chunk_steps - chunk_steps % sample_every)
+    while stepper.done < n_steps:
+        k = min(chunk_steps, n_steps - stepper.done)
+        first = stepper.sampled
+        t0 = time.perf_counter()
+        new = stepper.advance(k)
+        t_step += time.perf_counter() - t0
+        if observers and new:
+            chunk = make_chunk([arr[first : first + new] for arr in stepper.out])
+            for ob in observers:
+                ob.on_samples(chunk)
+        bar.update(k)
+    bar.close()
+    return t_step
 
 
 def _progress(total: int, enabled: bool):

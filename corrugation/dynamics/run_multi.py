@@ -21,7 +21,16 @@ from .contact_law import FIT, N_FILTERED, N_POLES
 from .discretise import conjugate_half, phi_functions, wheelset_discrete
 from .kernel import RoughnessArrays
 from .result import ContactInfo, PassInfo, PassResult
-from .run import STATUS, _progress, _q_of, check_roughness, filter_inputs, roughness_at, steady_loads, wear_along_rail
+from .run import (
+    STATUS,
+    _q_of,
+    check_roughness,
+    filter_inputs,
+    roughness_at,
+    steady_loads,
+    step_through,
+    wear_along_rail,
+)
 from .steady import steady_state, track_shapes
 from .vehicle_system import N_JOURNAL, VehicleSystem
 
@@ -303,22 +312,11 @@ def run_vehicle_pass(
     info = vehicle_pass_info(vsys, n_steps, x0, scenario, geometry)
     for ob in observers:
         ob.on_start(info)
-    bar = _progress(n_steps, progress)
     t_setup = time.perf_counter() - t_wall
-    t_step = 0.0
-    chunk_steps = max(st.sample_every, chunk_steps - chunk_steps % st.sample_every)
-    while stepper.done < n_steps:
-        k = min(chunk_steps, n_steps - stepper.done)
-        first = stepper.sampled
-        t0 = time.perf_counter()
-        new = stepper.advance(k)
-        t_step += time.perf_counter() - t0
-        if observers and new:
-            chunk = merged_chunk(vsys, km.MultiSamples(*(arr[first : first + new] for arr in stepper.out)))
-            for ob in observers:
-                ob.on_samples(chunk)
-        bar.update(k)
-    bar.close()
+    t_step = step_through(
+        stepper, n_steps, st.sample_every, observers, lambda sl: merged_chunk(vsys, km.MultiSamples(*sl)), progress,
+        chunk_steps,
+    )  # fmt: skip
     info.extra.update(
         setup_time_s=t_setup,
         stepping_time_s=t_step,

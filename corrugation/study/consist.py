@@ -229,7 +229,13 @@ def merge_consist(cs: ConsistSystem, results) -> object:
 
 
 def run_consist_pass(
-    cs: ConsistSystem, roughness, x0: float, wear_law=None, scenario: str = "", progress=False, workers: int | None = None
+    cs: ConsistSystem,
+    roughness,
+    x0: float,
+    wear_law=None,
+    scenario: str = "",
+    progress=False,
+    workers: int | None = None,
 ):
     """Run every window once from ``x0`` [m] (leading axle of each bogie) → :class:`ConsistPassResult`.
 

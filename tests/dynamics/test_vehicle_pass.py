@@ -73,13 +73,17 @@ def test_bogie_track_deflection_matches_fe_static_solve(bogie):
     static solve (sparse LU of the full stiffness) with the four steady wheel loads. The pass's
     track is the modal sum plus each contact's own residual flexibility; the only difference is the
     residual flexibility between different contacts (the cross terms the kernel omits), so
-    rail_z − Σ_{j≠i} res_ij N_j must equal the FE deflection to round-off (1e-7 relative), and the
+    rail_z − Σ_{j≠i} res_ij N_j must equal the FE deflection to round-off (1e-7 relative; wheels on
+    rail nodes, where the pass's residual is the FE's own), and the
     omitted cross terms themselves are below 1 % of the deflection (0.73 % at this 1 kHz cut-off,
     tests/track/test_multi_load_static.py)."""
     models, vsys, x0 = bogie
     tm = models.track
     fe = tm.fe
     rough = RoughnessProfile.smooth(0.0, float(fe.node_x_m[-1]), 5e-4)
+    # wheels on rail nodes: the pass's residual flexibility is the FE's there (between nodes it is
+    # interpolated from them, smoothing the FE's element ripple: assembly.build_track_part)
+    x0 = float(fe.node_x_m[np.argmin(np.abs(fe.node_x_m - x0))])
     states, _ = joint_steady(vsys, x0, rough)
     wheels = [(x0 - d, r) for d in vsys.offset_m for r in ("left", "right")]
     N = np.concatenate([ss.F[[2, 5]] for ss in states])

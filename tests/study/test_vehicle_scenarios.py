@@ -91,3 +91,21 @@ def test_decompose_refuses_a_bogie(tmp_path, capsys):
     code = main(["growth-rate", BOGIE, "--decompose", "--out", str(tmp_path)] + QUICK)
     err = capsys.readouterr().err
     assert code == 2 and "wheelsets" in err
+
+
+def test_traffic_mix_names_vehicles(tmp_path):
+    """A traffic mix of a lone coach wheelset (its own vehicle file) and the scenario's bogie:
+    each entry runs its vehicle and the passages are counted per axle (1 and 2)."""
+    mix = (
+        "growth.traffic=[{passes_per_update: 1000, vehicle: ../configs/vehicles/passenger.yaml}, "
+        "{passes_per_update: 500}]"
+    )
+    assert (
+        main(
+            ["run", BOGIE, "--out", str(tmp_path), "--set", mix] + QUICK[:-3] + ["--set", "growth.updates=1", "--quiet"]
+        )
+        == 0
+    )
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert summary["axles_per_pass"] == [1, 2]
+    assert summary["passes_total"] == pytest.approx(1000 * 1 + 500 * 2)

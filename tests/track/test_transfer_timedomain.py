@@ -1,7 +1,8 @@
 """Time-domain track of the multi-wheelset pass kernel: transfer between two wheels on one rail.
 
 Two wheelsets (W = 2) fixed in space at A and B = A + 2.5 m (a bogie wheelbase), both off the
-sleepers (0.38 m and 0.48 m past a sleeper). A harmonic rail force at contact p = 0 (wheelset 0,
+sleepers and on rail nodes (0.4 m and 0.5 m past a sleeper: at the nodes the beam FE's point
+flexibility is exact, and the pass's static correction is the FE's own there). A harmonic rail force at contact p = 0 (wheelset 0,
 left rail) is stepped through the kernel's own track functions, called per step as in
 ``kernel_multi.run_multi``: ``build_track_part`` (complex first-order modes of the modal track,
 ``TrackDirection``), ``run_multi.track_propagators`` (exact first-order-hold propagators of the
@@ -26,13 +27,13 @@ References and what each test shows:
   including the 8 vertical and 20 lateral real (overdamped) modes of the full-damping track.
 * ``test_time_domain_track_vs_fe`` (the must-show) — the direct FE solve ``fe_receptance`` (full
   viscous damping, no truncation), 3 % in magnitude and 3° in phase. Measured |α_td/α_FE| − 1
-  (phase) at 160, 220, 600, 780, 840, 1180, 1360 Hz: point at A +0.06 (−0.0°), +0.24 (−0.0°),
-  −0.90 (−0.8°), −1.12 (−0.6°), −1.21 (−0.6°), −0.34 (−0.6°), +0.09 % (−1.7°); transfer A → B
-  +0.93 (+0.1°), −1.78 (+1.9°), +0.17 (−0.5°), −0.32 (−1.5°), +0.41 (−1.4°), −2.38 (+0.7°),
-  −1.74 % (−2.8°). Lateral mobility at 400 / 800 Hz: transfer +0.01 (−0.6°) / +1.36 % (−1.4°);
-  point +0.42 (−0.9°) / +3.76 % (−2.1°) — strict xfail, because the kernel has no lateral static
-  correction (``test_lateral_point_with_static_correction``: adding iω·res_y(A), res_y = 7.5e-11
-  m/N, gives −0.09 / +0.25 %, −0.2° / −0.3°).
+  (phase) at 160, 220, 600, 780, 840, 1180, 1360 Hz: point at A +0.06 (−0.0°), +0.23 (+0.0°),
+  −0.88 (−0.8°), −1.12 (−0.7°), −1.23 (−0.7°), −0.12 (−0.8°), +0.00 % (−2.4°); transfer A → B
+  +1.07 (+0.1°), −2.17 (+2.2°), +0.23 (−0.3°), −0.16 (−1.7°), +0.77 (−1.6°), −2.98 (+1.4°),
+  −2.40 % (−2.9°). Lateral mobility at 400 / 800 Hz: transfer +0.18 (−0.6°) / +1.49 % (−1.6°);
+  point +0.65 (−1.2°) / +5.19 % (−3.4°) — strict xfail, because the kernel has no lateral static
+  correction (``test_lateral_point_with_static_correction``: adding iω·res_y(A), res_y = 1.07e-10
+  m/N, gives −0.11 / +0.31 %, −0.2° / −0.6°).
 * ``test_diagonal_damping_misses_the_transfer`` — regression guard: the same stepping with
   ``damping="diagonal"`` (the classical modal-damping approximation the kernel used before) is
   off by > 10 %. Measured: transfer −16 to −51 % vertical (phase up to 29°), −45 / −66 % lateral;
@@ -40,12 +41,14 @@ References and what each test shows:
   strongly non-proportional; the off-diagonal modal damping carries the coupling between A and B.
 
 Tolerances. Magnitude 3 %: the accuracy the project asks of the modal track against FE. The transfer
-is limited by the omitted cross residual (static_residual(A → B) = −6.2e-12 m/N vertical,
-−4.5e-12 lateral, against a point residual of 8.0e-11 m/N): 0.9–3.6 % of |α_AB| at 160–840 Hz,
-3.3–4.2 % at 1180–1360 Hz vertical, 0.2–0.8 % lateral; ``test_frequencies_avoid_resonances``
+is limited by the omitted cross residual (static_residual(A → B) = −7.2e-12 m/N vertical,
+−5.3e-12 lateral, against a point residual of 1.2e-10 m/N): 1.1–4.2 % of |α_AB| at 160–840 Hz,
+4.6–4.8 % at 1180–1360 Hz vertical, 0.3–1.0 % lateral; ``test_frequencies_avoid_resonances``
 keeps it < 5 %. A complex error of relative size 5 % rotates the phase by up to asin(0.05) =
-2.9°, hence 3° (largest measured: 2.8°, vertical transfer at 1360 Hz, where the complex error
-|α_td/α_FE − 1| is 5.1 %: the cross residual plus the dynamic part of the truncated modes).
+2.9°, hence 3° (largest measured: 2.9°, vertical transfer at 1360 Hz, where the complex error
+|α_td/α_FE − 1| is 5.6 %: the cross residual plus the dynamic part of the truncated modes; the
+margin there is small, and 1180 Hz is at −2.98 % in magnitude: the omitted cross residual is
+what a stricter test would have to add).
 Between ~250 and ~500 Hz the vertical |α_AB| falls to 1e-11 (transfer antiresonance near 330 Hz)
 and the omitted residual is 30–40 % of it: excluded.
 
@@ -95,7 +98,7 @@ def setup():
         build_track_fe(load_track(ROOT / "configs/tracks/standard_ballasted.yaml", ["bays=40"]))
     )  # default cut-off of the config: 3 kHz
     fe = tm.fe
-    xa = 0.5 * fe.node_x_m[-1] + 0.13 - 0.5 * WHEELBASE_M
+    xa = 0.5 * fe.node_x_m[-1] + 0.15 - 0.5 * WHEELBASE_M  # on a rail node (the FE is exact there)
     xb = xa + WHEELBASE_M
     es, xis = fe.element_at([xa, xb])
     x_range = (xa - 1.0, xb + 1.0)
@@ -220,8 +223,8 @@ def test_stepping_reproduces_the_modal_track(setup, stepped, direction, damping)
             marks=pytest.mark.xfail(
                 strict=True,
                 raises=AssertionError,
-                reason="the kernel has no lateral static correction: point mobility +3.8 % at 800 Hz "
-                "(0.25 % with it, test_lateral_point_with_static_correction)",
+                reason="the kernel has no lateral static correction: point mobility +5.2 % at 800 Hz "
+                "(0.31 % with it, test_lateral_point_with_static_correction)",
             ),
         ),
     ],
@@ -243,7 +246,7 @@ def test_lateral_point_with_static_correction(setup, stepped):
     res_y = s["tm"].static_residual(s["xa"], [s["xa"]], "left", "left", "y")[0]
     a = stepped["full"]["y"][0][:, 0] + 1j * w * res_y
     mag, ph = _errors(a, _fe(s, "y", F_Y_HZ)[:, 0])
-    assert np.max(np.abs(mag)) < MAG_TOL  # measured ≤ 0.25 %
+    assert np.max(np.abs(mag)) < MAG_TOL  # measured ≤ 0.31 %
     assert np.max(np.abs(ph)) < PHASE_TOL_DEG  # measured ≤ 0.34°
 
 

@@ -347,7 +347,9 @@ def build_track_part(
     i1 = min(int(np.searchsorted(nodes, hi)) + 1, len(nodes) - 1)
     res_x = nodes[i0 : i1 + 1]
     if not np.allclose(np.diff(res_x), res_x[1] - res_x[0], rtol=1e-9):
-        raise ModelError(f"the rail elements over the run [{lo:.3f}, {hi:.3f}] m are not uniform: the pass needs them so")
+        raise ModelError(
+            f"the rail elements over the run [{lo:.3f}, {hi:.3f}] m are not uniform: the pass needs them so"
+        )
     res_z = np.zeros((2, len(res_x)))
     if static_correction:
         for i, rail in enumerate(rails):

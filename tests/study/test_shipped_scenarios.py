@@ -9,10 +9,10 @@ from pathlib import Path
 import pytest
 
 from corrugation.cli import main
+from corrugation.io.schema_bogie import load_any_vehicle
 from corrugation.io.schema_contact import load_contact
 from corrugation.io.schema_scenario import load_scenario
 from corrugation.io.schema_track import load_track
-from corrugation.io.schema_bogie import load_any_vehicle
 from corrugation.io.schema_vehicle import load_vehicle
 from corrugation.io.schema_wear import load_wear
 from corrugation.io.schema_wheelset import load_wheelset

@@ -10,6 +10,8 @@ G(λ) = W/R per passage. With r_{k+1} = r_k − N w, a component grows by
 
 from __future__ import annotations
 
+import os
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -62,9 +64,11 @@ def linear_growth(
     passes_weights,
     pass_gain=None,
     wear_gain=None,
+    workers: int | None = None,
 ) -> LinearGrowth:
     """``run_wear(roughness) -> list of (s_m, depth_m (2, n))`` per traffic entry (one pass each);
-    ``passes_weights`` the passages of each entry per update (their mean transfer is reported)."""
+    ``passes_weights`` the passages of each entry per update (their mean transfer is reported);
+    ``workers`` threads run the probes (default: one per core; ``run_wear`` must be thread-safe)."""
     s = base.s_m
     inside = (s >= segment[0]) & (s <= segment[1])
     w_ratio = np.asarray(passes_weights, dtype=float) / np.sum(passes_weights)
@@ -85,10 +89,20 @@ def linear_growth(
 
     w0 = wear_on_grid(base)
     G = np.zeros((2, len(wavelengths_m)), dtype=complex)
-    for b, lam in enumerate(wavelengths_m):
+
+    def probe(lam):
         r = amplitude_m * np.sin(2 * np.pi * (s - segment[0]) / lam)
         prof = base.with_values(base.values_m + r[None, :])
-        dw = wear_on_grid(prof) - w0
+        return r, wear_on_grid(prof) - w0
+
+    # the probes are independent passes: threads (the stepping kernel releases the GIL)
+    n = max(1, min(int(workers or os.cpu_count() or 1), len(wavelengths_m)))
+    if n == 1:
+        probed = list(map(probe, wavelengths_m))
+    else:
+        with ThreadPoolExecutor(max_workers=n) as pool:
+            probed = list(pool.map(probe, wavelengths_m))
+    for b, (lam, (r, dw)) in enumerate(zip(wavelengths_m, probed)):
         R = harmonic_amplitude(s[inside], r[inside], lam)
         for rail in range(2):
             G[rail, b] = harmonic_amplitude(s[inside], dw[rail], lam) / R

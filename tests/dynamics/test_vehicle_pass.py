@@ -162,8 +162,9 @@ def test_staggered_frame_coupling_matches_the_monolithic_system(bogie):
     wheelsets and the frame (their state matrices, the journal couplings) driven by the pass's
     own contact forces (linear between samples, as the kernel's first-order hold), integrated by
     DOP853 (rtol 1e-9). A long-wavelength roughness (50 µm, 1.2 m at 30 m/s: 25 Hz, near the bogie's
-    modes) makes the frame work. The journal forces must agree within 1 % of their range (the
-    staggering error is O(h²ω²) with ω ≤ 2π·100 Hz: ~1e-4)."""
+    modes) makes the frame work (journal force swing 60 N). The journal forces must agree within
+    1e-4 of their swing: the staggering error is O(h²ω²) with ω ≤ 2π·100 Hz, ~1e-4; measured
+    2.8e-6."""
     models, vsys, x0 = bogie
     L = float(models.track.fe.node_x_m[-1])
     rough = RoughnessProfile.sinusoid(0.0, L, 5e-4, 1.2, 5e-5)
@@ -199,7 +200,7 @@ def test_staggered_frame_coupling_matches_the_monolithic_system(bogie):
     fj = stp.out.fj
     scale = np.ptp(fj_ref, axis=0).max()
     assert scale > 20.0  # the frame works (journal force swing [N])
-    assert np.max(np.abs(fj - fj_ref)) < 0.01 * scale
+    assert np.max(np.abs(fj - fj_ref)) < 1e-4 * scale
 
 
 def _monolithic_matrix(v: VehicleSystem) -> np.ndarray:

@@ -1,6 +1,6 @@
 # The `make run` default: the flexible rotating Vila (2008) wheelset, driven at 30 m/s over
 # the standard ballasted track with an ISO 3095-limit initial roughness; 8 roughness updates
-# of 5·10⁴ wheel passages each. About 20 s on an idle 2-core machine (65 s measured with the cores shared).
+# of 5·10⁴ wheel passages each. About 13 s on an idle 2-core machine (measured 12.5 s).
 name: quickstart
 description: "Flexible rotating wheelset, standard ballasted track, 30 m/s, traction, Archard wear"
 wheelset: {path: ../configs/wheelsets/vila2008.yaml, set: {mesh.max_element_size_m: 0.03}}

@@ -114,7 +114,7 @@ def test_far_apart_wheelsets_without_frame_are_single_wheelsets():
     """Zero frame coupling (no frame) and the wheelbase → ∞: the leading wheelset tends to the
     single-wheelset pass of the same system. Reference: that single pass (run alone on the same
     track); the difference is what the other wheelset sends through the rail, which decays with the
-    distance (measured on this track, max |ΔN| / range of N: 11 % at 2.5 m, 2.0 % at 8 m, 0.58 % at
+    distance (measured on this track, max |ΔN| / range of N: 9.7 % at 2.5 m, 1.8 % at 8 m, 0.44 % at
     18 m). Asserted: monotonic decay and below 1 % at 18 m."""
     from corrugation.dynamics.vehicle_system import build_vehicle_system
 

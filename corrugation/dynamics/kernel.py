@@ -43,9 +43,6 @@ RoughnessArrays = namedtuple("RoughnessArrays", "s0 ds values")
 #: rail displacements, rough (n, 2), Z (n, m), w (n, n_out) wheelset outputs.
 Samples = namedtuple("Samples", "t x F aux creep uw ur rough Z w")
 
-OUT_W = 6  # wheelset outputs per contact: u_x, u_y, u_z, v_x, v_y, v_z
-# fast-math without 'nnan'/'ninf': the non-finite checks must survive optimisation
-FAST = dict(cache=True, nogil=True, fastmath={"nsz", "arcp", "contract", "afn", "reassoc"})
 
 
 @njit(cache=True)

@@ -67,6 +67,7 @@ MultiSamples = namedtuple("MultiSamples", "t x F aux creep uw ur rough Z w fj")
 
 OUT_W = 6
 N_JOURNAL = 12  # journal outputs per wheelset: u (2 × 3), v (2 × 3)
+# fast-math without 'nnan'/'ninf': the non-finite checks must survive optimisation
 FAST = dict(cache=True, nogil=True, fastmath={"nsz", "arcp", "contract", "afn", "reassoc"})
 
 

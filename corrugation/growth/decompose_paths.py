@@ -46,7 +46,7 @@ __all__ = ["PATHS", "WHEELSET_GROUPS", "state_groups", "creepage_offsets", "kine
 
 WHEELSET_GROUPS = ("wheelset_rigid", "wheelset_elastic", "spin_drivetrain")
 PATHS = ("roughness", "vertical_track", "lateral_track") + WHEELSET_GROUPS
-OUT_W = 6  # wheelset outputs per contact: u_x, u_y, u_z, v_x, v_y, v_z (kernel.OUT_W)
+OUT_W = 6  # wheelset outputs per contact: u_x, u_y, u_z, v_x, v_y, v_z (kernel_multi.OUT_W)
 
 
 def _np_pos_pow(x, p):

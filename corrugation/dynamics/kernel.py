@@ -44,7 +44,6 @@ RoughnessArrays = namedtuple("RoughnessArrays", "s0 ds values")
 Samples = namedtuple("Samples", "t x F aux creep uw ur rough Z w")
 
 
-
 @njit(cache=True)
 def _element(node_x, x):
     lo, hi = 0, len(node_x) - 1

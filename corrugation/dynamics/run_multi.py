@@ -94,7 +94,7 @@ def _discrete(vsys: VehicleSystem, h: float):
         weakref.finalize(vsys, _PROPAGATORS.pop, key, None)
     if h not in cache:
         wheel = []
-        for s, Bj, Cj in zip(vsys.systems, vsys.journal_B, vsys.journal_C):
+        for s, Bj, Cj in zip(vsys.systems, *_journals(vsys)):
             w = s.wheelset
             aug = SimpleNamespace(
                 lam=w.lam, V=w.V, Vinv=w.Vinv, B=np.hstack([w.B, Bj]), b0=w.b0, C=np.vstack([w.C, Cj])
@@ -107,6 +107,18 @@ def _discrete(vsys: VehicleSystem, h: float):
         tp = vsys.track
         cache[h] = (wheel, frames, track_propagators(tp.cz, h), track_propagators(tp.cy, h))
     return cache[h]
+
+
+def _journals(vsys: VehicleSystem):
+    """The journal-force inputs and journal-motion outputs the kernel needs: none without a frame
+    (the single-wheelset pass would otherwise carry 12 output rows it never reads through every
+    sampled step)."""
+    if vsys.frames:
+        return vsys.journal_B, vsys.journal_C
+    return (
+        tuple(np.zeros((B.shape[0], 0)) for B in vsys.journal_B),
+        tuple(np.zeros((0, C.shape[1])) for C in vsys.journal_C),
+    )
 
 
 def track_propagators(d, h: float):
@@ -135,7 +147,7 @@ class VehiclePassStepper:
         wheel, frames, self.tz, self.ty = _discrete(vsys, self.h)
         m = max(len(d[0]) for d in wheel)
         E, P1, P2, Bt, b0t, Z, Cw, Sw, wjs = [], [], [], [], [], [], [], [], []
-        for s, (e, p1, p2, bt, _, cw, sw), ss, Cj in zip(vsys.systems, wheel, self.steady, vsys.journal_C):
+        for s, (e, p1, p2, bt, _, cw, sw), ss, Cj in zip(vsys.systems, wheel, self.steady, _journals(vsys)[1]):
             w = s.wheelset
             keep, _ = conjugate_half(w.lam)
             E.append(e), P1.append(p1), P2.append(p2), Bt.append(bt)
@@ -238,9 +250,9 @@ class VehiclePassStepper:
 def vehicle_pass_info(vsys: VehicleSystem, n_steps: int, x0: float, scenario: str = "", geometry=None) -> PassInfo:
     st = vsys.settings
     contacts = tuple(
-        ContactInfo(f"{name}.{cn}", r, tuple(p), wheelset=name, offset_m=float(d))
+        ContactInfo(f"{name}.{r}", r, tuple(p), wheelset=name, offset_m=float(d))
         for s, name, d in zip(vsys.systems, vsys.names, vsys.offset_m)
-        for cn, r, p in zip(s.contact.rails, s.contact.rails, s.contact.points)
+        for r, p in zip(s.contact.rails, s.contact.points)
     )
     w = vsys.systems[0].wheelset
     return PassInfo(

@@ -34,6 +34,7 @@ coordinate like the shapes (stored as polynomial coefficients per element).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 import scipy.linalg as sla
@@ -100,6 +101,32 @@ class TrackDirection:
     @property
     def n_states(self) -> int:
         return len(self.lam)
+
+    @cached_property
+    def output_ratio(self) -> np.ndarray:
+        """σ (n_h,) with γ_u = σ β at every rail position (units of γ_u / β): the output and input coefficients of a complex mode are proportional
+        because D is symmetric (the left eigenvector of the quadratic eigenproblem is the right
+        one transposed), and γ_v = λ γ_u. Least squares over the eigenvector rows, which holds
+        the pair even where the eigensolver's round-off breaks the exact proportion."""
+        n = self.Vw.shape[0] // 2
+        if n == 0:
+            return np.zeros(0, complex)
+        b = self.Vinv[:, n:]  # (n_h, n): β = b s(x)
+        g = self.Vw[:n].T  # (n_h, n): γ_u = g s(x)
+        return np.einsum("ki,ki->k", np.conj(b), g) / np.einsum("ki,ki->k", np.conj(b), b)
+
+    @cached_property
+    def input_coefficients_split(self) -> tuple[np.ndarray, np.ndarray]:
+        """(Re β, Im β) of the per-element cubic coefficients, contiguous (the kernel's layout)."""
+        return np.ascontiguousarray(self.beta.real), np.ascontiguousarray(self.beta.imag)
+
+    def proportionality_error(self) -> float:
+        """max over modes of ‖γ_u − σ β‖ / ‖γ_u‖ on the coefficient tables (round-off size)."""
+        if len(self.lam) == 0:
+            return 0.0
+        b = self.beta.reshape(-1, len(self.lam))
+        g = self.gam_u.reshape(-1, len(self.lam))
+        return float(np.max(np.linalg.norm(g - b * self.output_ratio, axis=0) / np.linalg.norm(g, axis=0)))
 
     def modal_state(self, eta: np.ndarray, eta_dot: np.ndarray) -> np.ndarray:
         """z (n_h,) of the real modal state [η; η̇]."""

@@ -22,12 +22,30 @@ from __future__ import annotations
 import math
 from collections import namedtuple
 
+import numpy as np
 from numba import njit
 
 from ..contact.laws import scalar
 from .contact_law import FIT_OF_INPUT, HERTZ_C, N_POLES, TRANSIENT, laws_for
 
-_LAW = laws_for({"pos_pow": scalar.pos_pow, "norm2": scalar.norm2, "select": scalar.select}, wrap=njit(cache=True))
+#: fast-math without 'nnan'/'ninf': the non-finite checks must survive optimisation; 'reassoc'
+#: lets the reductions over modes vectorise
+FAST = dict(cache=True, nogil=True, fastmath={"nsz", "arcp", "contract", "afn", "reassoc"})
+
+
+def _pos_pow(x, p):
+    """``scalar.pos_pow`` with the laws' two exponents as roots (x√x, ∛x): within two ulp of
+    x**p and several times cheaper than the general power, which the step calls a dozen times."""
+    if x <= 0.0:
+        return 0.0
+    if p == 1.5:
+        return x * math.sqrt(x)
+    if p == 1.0 / 3.0:
+        return np.cbrt(x)
+    return x**p
+
+
+_LAW = laws_for({"pos_pow": _pos_pow, "norm2": scalar.norm2, "select": scalar.select}, wrap=njit(**FAST))
 _quantities = _LAW.contact_quantities
 _forces = _LAW.contact_forces
 _lag_time = _LAW.contact_lag_time
@@ -69,33 +87,46 @@ def _interp_uniform(x0, dx, values, x):
     return values[i] * (1.0 - t) + values[i + 1] * t
 
 
-@njit(cache=True)
-def _solve_small(J, b, x):
-    """x = J⁻¹ b, small dense system, Gaussian elimination with partial pivoting (in place)."""
-    n = len(b)
+@njit(**FAST)
+def _lu_factor(J, piv):
+    """In-place LU factorisation with partial pivoting of a small dense J (row swaps to ``piv``):
+    factorised once per chord Jacobian, solved at every Newton iteration (``_lu_solve``)."""
+    n = J.shape[0]
     for k in range(n):
         p = k
         for i in range(k + 1, n):
             if abs(J[i, k]) > abs(J[p, k]):
                 p = i
+        piv[k] = p
         if p != k:
             for j in range(n):
                 J[k, j], J[p, j] = J[p, j], J[k, j]
-            b[k], b[p] = b[p], b[k]
-        piv = J[k, k]
+        d = J[k, k]
         for i in range(k + 1, n):
-            f = J[i, k] / piv
-            for j in range(k, n):
+            f = J[i, k] / d
+            J[i, k] = f
+            for j in range(k + 1, n):
                 J[i, j] -= f * J[k, j]
-            b[i] -= f * b[k]
+
+
+@njit(**FAST)
+def _lu_solve(LU, piv, b, x):
+    """x = J⁻¹ b from ``_lu_factor``'s LU and pivots (b is overwritten)."""
+    n = len(b)
+    for k in range(n):
+        p = piv[k]
+        if p != k:
+            b[k], b[p] = b[p], b[k]
+        for i in range(k + 1, n):
+            b[i] -= LU[i, k] * b[k]
     for i in range(n - 1, -1, -1):
         acc = b[i]
         for j in range(i + 1, n):
-            acc -= J[i, j] * x[j]
-        x[i] = acc / J[i, i]
+            acc -= LU[i, j] * x[j]
+        x[i] = acc / LU[i, i]
 
 
-@njit(cache=True)
+@njit(**FAST)
 def _filter_step(k, N, u1, u0, x_old, x_new, fit_row, h, V):
     """One step of the input filter of one law input (``TRANSIENT``): each pole state follows
     ẋ = (u − x)/τ_i, u linear from ``u0`` to ``u1`` over the step (exact for that), τ_i = τ_i a/V at
@@ -111,7 +142,7 @@ def _filter_step(k, N, u1, u0, x_old, x_new, fit_row, h, V):
     return _filter_output(u1, x_new[0], x_new[1], x_new[2], fit_row[1, 0], fit_row[1, 1], fit_row[1, 2])
 
 
-@njit(cache=True)
+@njit(**FAST)
 def _contact_law(y, F_prev, fss_prev, consts, h, V, fit, xf, uf, out_F, out_aux, out_xf):
     """Forces F (6) from the contact quantities y (per contact δ, ξ, η, φ) at t_{n+1}.
 

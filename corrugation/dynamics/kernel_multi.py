@@ -36,21 +36,19 @@ from collections import namedtuple
 import numpy as np
 from numba import njit
 
+from . import kernel_track as kt
 from .contact_law import ETA0C, N_FILTERED, N_POLES, PHI0, TRANSIENT, XI0
-from .kernel import _contact_law, _element, _interp_uniform, _quantities, _solve_small
+from .kernel import FAST, _contact_law, _element, _interp_uniform, _lu_factor, _lu_solve, _quantities
 
 #: Stacked wheelset propagators, W wheelsets padded to m states: E, P1, P2 (W, m), Bt (W, m, 12),
 #: b0t (W, m), Cw (W, n_out, m), Sw (W, n_out, 6) output compliance of the contact forces,
 #: offset (W,) [m] distance behind the leading wheelset, wjs (W, 12) the steady journal motion.
 MultiWheelsetArrays = namedtuple("MultiWheelsetArrays", "E P1 P2 Bt b0t Cw Sw offset wjs")
-#: Track, complex modes per direction (``assembly.TrackDirection``): Ez, P12z, P2z (n_hz,) step
-#: propagators (e^{λh}, h(φ1 − φ2), hφ2), beta_z, gam_z (2, n_elem, 4, n_hz) input and displacement
-#: coefficients; the same for y with gamv_y (velocity, what the creepage sees) and gamu_y
-#: (displacement, sampled); node_x (n_nodes,) [m]; static correction res_z (W, 2, n_r) [m/N] of
-#: each wheelset's contacts on the grid res_x0 + i·res_dx (at x − d_w).
-MultiTrackArrays = namedtuple(
-    "MultiTrackArrays", "Ez P12z P2z Ey P12y P2y node_x beta_z gam_z beta_y gamv_y gamu_y res_x0 res_dx res_z"
-)
+#: Track: tz, ty the complex modes of each direction (``kernel_track.TrackDir``: vertical output
+#: the displacement, lateral the velocity, what the creepage sees); node_x (n_nodes,) [m]; static
+#: correction res_z (W, 2, n_r) [m/N] of each wheelset's contacts on the grid res_x0 + i·res_dx
+#: (at x − d_w).
+MultiTrackArrays = namedtuple("MultiTrackArrays", "tz ty node_x res_x0 res_dx res_z")
 #: Contact: consts (2W, N_CONSTS), eta0 (W,) steady lateral creepage offsets, f_limit [N], fit.
 MultiContactArrays = namedtuple("MultiContactArrays", "consts eta0 f_limit fit")
 #: Frames (n_f ≥ 1 rows, unused when no wheelset has a frame): Ef, P1f, P2f (n_f, mf),
@@ -67,76 +65,6 @@ MultiSamples = namedtuple("MultiSamples", "t x F aux creep uw ur rough Z w fj")
 
 OUT_W = 6
 N_JOURNAL = 12  # journal outputs per wheelset: u (2 × 3), v (2 × 3)
-# fast-math without 'nnan'/'ninf': the non-finite checks must survive optimisation
-FAST = dict(cache=True, nogil=True, fastmath={"nsz", "arcp", "contract", "afn", "reassoc"})
-
-
-@njit(**FAST)
-def _cubic(c, rl, e, xi, k):
-    return c[rl, e, 0, k] + xi * (c[rl, e, 1, k] + xi * (c[rl, e, 2, k] + xi * c[rl, e, 3, k]))
-
-
-@njit(**FAST)
-def _track_free_project(E, P12, P2, Zt, beta, gam, es, xis, b_old, f_old, f_pred, Zf, b_new, g_new, proj, comp, gbuf):
-    """Per-mode sweep of one direction's complex track modes for all 2W contacts (contact p =
-    2w + rail): free response Zf = E z + (P1 − P2) u_n with the old input u_n = −Σ β_p(x_n) F_p,
-    the inputs β and outputs γ at the new positions (to ``b_new``, ``g_new``), the outputs with
-    every contact's force at its prediction ``f_pred``, proj (2W,) = Re Σ γ_p (Zf + P2 u_pred),
-    and the step compliance between the two contacts of each wheelset comp (2W, 2) =
-    −Re Σ γ_p P2 β_q, q = 2w + j (the implicit solve corrects the own wheelset's prediction)."""
-    nc = len(f_old)
-    for p in range(nc):
-        proj[p] = 0.0
-        comp[p, 0] = 0.0
-        comp[p, 1] = 0.0
-    for k in range(len(Zt)):
-        u = 0.0 + 0.0j
-        for p in range(nc):
-            u -= b_old[p, k] * f_old[p]
-        zf = E[k] * Zt[k] + P12[k] * u
-        Zf[k] = zf
-        p2 = P2[k]
-        up = 0.0 + 0.0j
-        for p in range(nc):
-            rl = p % 2
-            e = es[p // 2]
-            xi = xis[p // 2]
-            bv = _cubic(beta, rl, e, xi, k)
-            gv = _cubic(gam, rl, e, xi, k)
-            b_new[p, k] = bv
-            g_new[p, k] = gv
-            gbuf[p] = gv
-            up -= bv * f_pred[p]
-        zp = zf + p2 * up
-        for p in range(nc):
-            gv = gbuf[p]
-            proj[p] += gv.real * zp.real - gv.imag * zp.imag
-            gp = gv * p2
-            q0 = p - p % 2
-            b0 = b_new[q0, k]
-            b1 = b_new[q0 + 1, k]
-            comp[p, 0] -= gp.real * b0.real - gp.imag * b0.imag
-            comp[p, 1] -= gp.real * b1.real - gp.imag * b1.imag
-
-
-@njit(**FAST)
-def _track_update(P2, Zt, Zf, b_new, f_new):
-    nc = len(f_new)
-    for k in range(len(Zt)):
-        u = 0.0 + 0.0j
-        for p in range(nc):
-            u -= b_new[p, k] * f_new[p]
-        Zt[k] = Zf[k] + P2[k] * u
-
-
-@njit(**FAST)
-def _track_output(c, rl, e, xi, Zt):
-    """Re Σ_k c_k(x) z_k: a rail output (displacement or velocity, by the coefficients ``c``)."""
-    acc = 0.0
-    for k in range(len(Zt)):
-        v = _cubic(c, rl, e, xi, k)
-        acc += v.real * Zt[k].real - v.imag * Zt[k].imag
-    return acc
 
 
 @njit(**FAST)
@@ -152,18 +80,52 @@ def run_multi(n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, ro
     """Advance ``n_steps`` of h [s] at V [m/s] from t0 [s]; leading contacts at x0 + V t, wheelset w
     at x0 + V t − offset[w]. Arguments as the named tuples above (``roughness``:
     ``kernel.RoughnessArrays``). Returns (status, steps done)."""
+    Zz, Zy = state[1], state[2]
+    tdz, tdy = track[0], track[1]
+    nc = 2 * wheelsets[0].shape[0]
+    wz = kt.empty_work(nc, len(Zz))
+    wy = kt.empty_work(nc, len(Zy))
+    zz = (np.empty(len(Zz)), np.empty(len(Zz)))
+    zy = (np.empty(len(Zy)), np.empty(len(Zy)))
+    for k in range(len(Zz)):
+        zz[0][k] = Zz[k].real
+        zz[1][k] = Zz[k].imag
+    for k in range(len(Zy)):
+        zy[0][k] = Zy[k].real
+        zy[1][k] = Zy[k].imag
+    out = _run(
+        n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, roughness, frames, state, zz, zy, wz, wy,
+        samples,
+    )  # fmt: skip
+    # the carried (z_f, u) back to the modal state
+    kt.state(tdz, wz[0], wz[1], wz[6], wz[7], zz[0], zz[1])
+    kt.state(tdy, wy[0], wy[1], wy[6], wy[7], zy[0], zy[1])
+    for k in range(len(Zz)):
+        Zz[k] = complex(zz[0][k], zz[1][k])
+    for k in range(len(Zy)):
+        Zy[k] = complex(zy[0][k], zy[1][k])
+    return out
+
+
+@njit(**FAST)
+def _run(
+    n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, roughness, frames, state, zz, zy, wz, wy, samples
+):
+    """``run_multi`` with the track states split in real and imaginary parts (zz, zy) and the
+    directions' work arrays (``kernel_track.empty_work``: the carried z_f and u among them)."""
     E, P1, P2, Bt, b0t, Cw, Sw, offset, wjs = wheelsets
-    Ez, P12z, P2z, Ey, P12y, P2y, node_x, beta_z, gam_z, beta_y, gamv_y, gamu_y, res_x0, res_dx, res_z = track
+    tdz, tdy, node_x, res_x0, res_dx, res_z = track
+    zzr, zzi = zz
+    zyr, zyi = zy
     consts, eta0, f_limit, fit = contact
     rough_s0, rough_ds, rough = roughness
     Ef, P1f, P2f, Btf, Cf, frame_of = frames
-    Z, Zz, Zy, F, F_prev, fss, n_iter, xf, uf, Zfr, fj, fj_prev, wj = state
+    Z, _, _, F, F_prev, fss, n_iter, xf, uf, Zfr, fj, fj_prev, wj = state
     o_t, o_x, o_F, o_aux, o_creep, o_uw, o_ur, o_rough, o_Z, o_w, o_fj = samples
     W, m = E.shape
     nc = 2 * W
     nf = 6 * W
     ny8 = 8 * W
-    nz, ny = len(Zz), len(Zy)
     n_out = Cw.shape[1]
     i_yaw, i_j = 13, 14  # wheelset output rows (module docstring): yaw rate, first journal row
     n_fr, mf = Ef.shape
@@ -171,15 +133,8 @@ def run_multi(n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, ro
     for w in range(W):
         if frame_of[w] >= 0:
             any_frame = True
-    bz = np.empty((nc, nz), dtype=np.complex128)
-    by = np.empty((nc, ny), dtype=np.complex128)
-    bz_old = np.empty((nc, nz), dtype=np.complex128)
-    by_old = np.empty((nc, ny), dtype=np.complex128)
-    gz = np.empty((nc, nz), dtype=np.complex128)
-    gy = np.empty((nc, ny), dtype=np.complex128)
-    Zfz = np.empty(nz, dtype=np.complex128)
-    Zfy = np.empty(ny, dtype=np.complex128)
-    gbuf = np.empty(nc, dtype=np.complex128)
+    zfrz, zfiz, anrz, aniz, wrz, wiz, urz, uiz = wz
+    zfry, zfiy, anry, aniy, wry, wiy, ury, uiy = wy
     Zf = np.empty((W, m), dtype=np.complex128)
     ywf = np.empty((W, n_out))
     projz = np.empty(nc)
@@ -208,8 +163,8 @@ def run_multi(n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, ro
     auxt = np.empty(6)
     res = np.empty(6)
     dxv = np.empty(6)
-    J = np.empty((6, 6))
-    Jf = np.empty((W, 6, 6))
+    Jf = np.empty((W, 6, 6))  # the chord Jacobian per wheelset, LU-factorised
+    piv = np.zeros((W, 6), dtype=np.int64)
     xf_new = np.empty_like(xf)
     xf_tmp = np.empty((2, xf.shape[1], xf.shape[2]))
     fj_pred = np.empty(6)
@@ -218,14 +173,37 @@ def run_multi(n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, ro
     have_jac = False
     P12 = P1 - P2
     Pb = P1 * b0t
+    # the contact forces' modal input of the last accepted step (the next free response's) and
+    # the outputs' real and imaginary parts apart, so that the output sums vectorise
+    uw = np.empty((W, m), dtype=np.complex128)
+    for w in range(W):
+        for k in range(m):
+            u = 0.0 + 0.0j
+            for j in range(6):
+                u += Bt[w, k, j] * F[6 * w + j]
+            uw[w, k] = u
+    CwR = np.empty((W, i_j, m))
+    CwI = np.empty((W, i_j, m))
+    for w in range(W):
+        for r in range(i_j):
+            for k in range(m):
+                CwR[w, r, k] = Cw[w, r, k].real
+                CwI[w, r, k] = Cw[w, r, k].imag
+    ZfR = np.empty(m)
+    ZfI = np.empty(m)
     x_start = x0 + V * t0
     for w in range(W):
         e0, xi0 = _element(node_x, x_start - offset[w])
         for rr in range(2):
-            for k in range(nz):
-                bz_old[2 * w + rr, k] = _cubic(beta_z, rr, e0, xi0, k)
-            for k in range(ny):
-                by_old[2 * w + rr, k] = _cubic(beta_y, rr, e0, xi0, k)
+            kt.coefficients(tdz, rr, e0, xi0, anrz, aniz, 2 * w + rr)
+            kt.coefficients(tdy, rr, e0, xi0, anry, aniy, 2 * w + rr)
+    for p in range(nc):
+        f_old_z[p] = F[3 * p + 2]
+        f_old_y[p] = F[3 * p + 1]
+    kt.input_sum(anrz, aniz, f_old_z, urz, uiz)
+    kt.input_sum(anry, aniy, f_old_y, ury, uiy)
+    kt.free_of_state(tdz, zzr, zzi, urz, uiz, zfrz, zfiz)
+    kt.free_of_state(tdy, zyr, zyi, ury, uiy, zfry, zfiy)
     ns = 0
     for step in range(n_steps):
         t1 = t0 + (step + 1) * h
@@ -241,18 +219,23 @@ def run_multi(n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, ro
             for j in range(6):
                 fj_pred[j] = 2.0 * fj[w, j] - fj_prev[w, j]
             for k in range(m):
-                u = 0.0 + 0.0j
-                for j in range(6):
-                    u += Bt[w, k, j] * F[6 * w + j]
                 uj0 = 0.0 + 0.0j
                 uj1 = 0.0 + 0.0j
                 if frame_of[w] >= 0:
                     for j in range(6):
                         uj0 += Bt[w, k, 6 + j] * fj[w, j]
                         uj1 += Bt[w, k, 6 + j] * fj_pred[j]
-                Zf[w, k] = E[w, k] * Z[w, k] + P12[w, k] * (u + uj0) + P2[w, k] * uj1 + Pb[w, k]
+                zf = E[w, k] * Z[w, k] + P12[w, k] * (uw[w, k] + uj0) + P2[w, k] * uj1 + Pb[w, k]
+                Zf[w, k] = zf
+                ZfR[k] = zf.real
+                ZfI[k] = zf.imag
             for r in range(i_j):
-                ywf[w, r] = _re_dot(Cw[w, r], Zf[w])
+                cr = CwR[w, r]
+                ci = CwI[w, r]
+                acc = 0.0
+                for k in range(m):
+                    acc += cr[k] * ZfR[k] - ci[k] * ZfI[k]
+                ywf[w, r] = acc
         # ---- track: one free response with all old forces; the outputs with every force at its
         # linear prediction, the implicit solve then corrects each wheelset's own (the coupling of
         # two wheelsets through the rail within one step is second order in h: module docstring)
@@ -261,16 +244,12 @@ def run_multi(n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, ro
             if j % 3 == 2 and Fp[j] < 0.0:
                 Fp[j] = 0.0
         for p in range(nc):
-            f_old_z[p] = F[3 * p + 2]
-            f_old_y[p] = F[3 * p + 1]
             f_pred_z[p] = Fp[3 * p + 2]
             f_pred_y[p] = Fp[3 * p + 1]
-        _track_free_project(
-            Ez, P12z, P2z, Zz, beta_z, gam_z, es, xis, bz_old, f_old_z, f_pred_z, Zfz, bz, gz, projz, compz, gbuf
-        )
-        _track_free_project(
-            Ey, P12y, P2y, Zy, beta_y, gamv_y, es, xis, by_old, f_old_y, f_pred_y, Zfy, by, gy, projy, compy, gbuf
-        )
+        kt.sweep(tdz, zfrz, zfiz, urz, uiz, es, xis, f_pred_z, anrz, aniz, wrz, wiz, projz)
+        kt.sweep(tdy, zfry, zfiy, ury, uiy, es, xis, f_pred_y, anry, aniy, wry, wiy, projy)
+        kt.compliance(tdz, es, xis, compz)
+        kt.compliance(tdy, es, xis, compy)
         for w in range(W):
             xw = x1 - offset[w]
             for c in range(2):
@@ -358,11 +337,10 @@ def run_multi(n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, ro
                         )  # fmt: skip
                         for r in range(6):
                             Jf[w, r, j] = (1.0 if r == j else 0.0) - (Ftmp[r] - Ft[o6 + r]) / dF
+                    _lu_factor(Jf[w], piv[w])
                 for r in range(6):
-                    for j in range(6):
-                        J[r, j] = Jf[w, r, j]
                     res[r] = Ft[o6 + r] - Fn[o6 + r]
-                _solve_small(J, res, dxv)
+                _lu_solve(Jf[w], piv[w], res, dxv)
                 for j in range(6):
                     Fn[o6 + j] += dxv[j]
         if not converged:
@@ -378,12 +356,13 @@ def run_multi(n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, ro
                 u = 0.0 + 0.0j
                 for j in range(6):
                     u += Bt[w, k, j] * Fn[6 * w + j]
+                uw[w, k] = u
                 Z[w, k] = Zf[w, k] + P2[w, k] * u
         for p in range(nc):
             f_new_z[p] = Fn[3 * p + 2]
             f_new_y[p] = Fn[3 * p + 1]
-        _track_update(P2z, Zz, Zfz, bz, f_new_z)
-        _track_update(P2y, Zy, Zfy, by, f_new_y)
+        kt.input_sum(anrz, aniz, f_new_z, urz, uiz)
+        kt.input_sum(anry, aniy, f_new_y, ury, uiy)
         for j in range(nf):
             F_prev[j] = F[j]
             F[j] = Fn[j]
@@ -421,8 +400,6 @@ def run_multi(n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, ro
                 for j in range(6):
                     fj_prev[w, j] = fj[w, j]
                     fj[w, j] = _re_dot(Cf[fr, 6 * w + j], Zfr[fr]) if fr >= 0 else 0.0
-        bz, bz_old = bz_old, bz
-        by, by_old = by_old, by
         if (step + 1) % sample_every == 0 and ns < len(o_t):
             o_t[ns] = t1
             o_x[ns] = x1
@@ -447,10 +424,8 @@ def run_multi(n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, ro
                     for a in range(3):
                         o_uw[ns, p, a] = o_w[ns, w, OUT_W * c + a]
                     o_ur[ns, p, 0] = 0.0
-                    o_ur[ns, p, 1] = _track_output(gamu_y, c, es[w], xis[w], Zy)
-                    acc_z = 0.0
-                    for k in range(nz):
-                        acc_z += gz[p, k].real * Zz[k].real - gz[p, k].imag * Zz[k].imag
+                    o_ur[ns, p, 1] = kt.output(tdy, tdy.Ur, tdy.Ui, anry, aniy, p, zfry, zfiy, ury, uiy)
+                    acc_z = kt.output(tdz, tdz.Ur, tdz.Ui, anrz, aniz, p, zfrz, zfiz, urz, uiz)
                     o_ur[ns, p, 2] = acc_z - rres[p] * Fn[3 * p + 2]
             ns += 1
     return 0, n_steps

@@ -16,9 +16,10 @@ import numpy as np
 from ..errors import IntegrationError
 from ..roughness_profile import RoughnessProfile
 from . import kernel_multi as km
+from . import kernel_track as kt
 from .checks import check_time_step
 from .contact_law import FIT, N_FILTERED, N_POLES
-from .discretise import conjugate_half, phi_functions, wheelset_discrete
+from .discretise import conjugate_half, wheelset_discrete
 from .kernel import RoughnessArrays
 from .result import ContactInfo, PassInfo, PassResult
 from .run import (
@@ -105,7 +106,7 @@ def _discrete(vsys: VehicleSystem, h: float):
             for f in vsys.frames
         ]
         tp = vsys.track
-        cache[h] = (wheel, frames, track_propagators(tp.cz, h), track_propagators(tp.cy, h))
+        cache[h] = (wheel, frames, kt.track_dir(tp.cz, h, "u"), kt.track_dir(tp.cy, h, "v"))
     return cache[h]
 
 
@@ -119,12 +120,6 @@ def _journals(vsys: VehicleSystem):
         tuple(np.zeros((B.shape[0], 0)) for B in vsys.journal_B),
         tuple(np.zeros((0, C.shape[1])) for C in vsys.journal_C),
     )
-
-
-def track_propagators(d, h: float):
-    """(e^{λh}, h(φ1 − φ2), hφ2) of a track direction's complex modes (first-order hold)."""
-    e, p1, p2 = phi_functions(d.lam * h)
-    return np.ascontiguousarray(e), np.ascontiguousarray(h * (p1 - p2)), np.ascontiguousarray(h * p2)
 
 
 def _pad(arrs, m, dtype=complex):
@@ -224,8 +219,7 @@ class VehiclePassStepper:
             k, self.sample_every, self.h, self.V, self.x0, self.done * self.h,
             km.MultiWheelsetArrays(self.E, self.P1, self.P2, self.Bt, self.b0t, self.Cw, self.Sw,
                                    np.asarray(self.vsys.offset_m, float), self.wjs),
-            km.MultiTrackArrays(*self.tz, *self.ty, tp.node_x, tp.cz.beta, tp.cz.gam_u, tp.cy.beta, tp.cy.gam_v,
-                                tp.cy.gam_u, tp.res_x[0], tp.res_x[1] - tp.res_x[0], self.res_z),
+            km.MultiTrackArrays(self.tz, self.ty, tp.node_x, tp.res_x[0], tp.res_x[1] - tp.res_x[0], self.res_z),
             km.MultiContactArrays(self._consts(), self.eta0, self.f_limit, FIT),
             RoughnessArrays(self.roughness.s0_m, self.roughness.ds_m, self.rough_vals),
             km.FrameArrays(self.Ef, self.P1f, self.P2f, self.Btf, self.Cf, self.frame_of),

@@ -5,13 +5,14 @@ sleepers and on rail nodes (0.4 m and 0.5 m past a sleeper: at the nodes the bea
 flexibility is exact, and the pass's static correction is the FE's own there). A harmonic rail force at contact p = 0 (wheelset 0,
 left rail) is stepped through the kernel's own track functions, called per step as in
 ``kernel_multi.run_multi``: ``build_track_part`` (complex first-order modes of the modal track,
-``TrackDirection``), ``run_multi.track_propagators`` (exact first-order-hold propagators of the
-complex modes), ``kernel_multi._track_free_project`` (free response with the old forces of all
-four contacts, inputs/outputs at the contacts, step compliance of each wheelset's own two
-contacts) and ``_track_update`` (state with the new forces). At A (p = 0) the point receptance from
+``TrackDirection``), ``kernel_track.track_dir`` (exact first-order-hold propagators of the
+complex modes, the input coefficients, the output ratio σ = γ/β and the tabulated step
+compliances), ``kernel_track.sweep`` (free response with the old forces of all four contacts,
+inputs/outputs at the contacts), ``compliance`` (step compliance of each wheelset's own two
+contacts) and ``input_sum`` (the accepted step). At A (p = 0) the point receptance from
 the kernel's affine form (own compliance, minus the own-force static correction ``res_z``
 vertically); at B (p = 2, the left contact of wheelset 1) the transfer from the stepped state
-(``_track_output``), no correction (the kernel corrects the own force only). Vertical outputs are displacement (γ_u), lateral are velocity (γ_v, what the creepage
+(``output``), no correction (the kernel corrects the own force only). Vertical outputs are displacement (γ_u), lateral are velocity (γ_v, what the creepage
 sees), compared with iω·α. Amplitude and phase: DFT over a whole number of periods after the
 transient. Standard ballasted track, 40 bays, the config's 3 kHz cut-off, h = 1e-5 s.
 
@@ -63,10 +64,9 @@ import numpy as np
 import pytest
 from scipy.signal import find_peaks
 
-from corrugation.dynamics import kernel_multi as km
+from corrugation.dynamics import kernel_track as kt
 from corrugation.dynamics.assembly import build_track_part
 from corrugation.dynamics.kernel import _interp_uniform
-from corrugation.dynamics.run_multi import track_propagators
 from corrugation.io.schema_track import load_track
 from corrugation.track import build_modal_model, build_track_fe
 from corrugation.track.receptance import fe_receptance, identify_resonances, midspan_x_m, sleeper_x_m
@@ -85,11 +85,6 @@ N_SETTLE = 10000
 MAG_TOL, PHASE_TOL_DEG = 0.03, 3.0
 N_CONTACTS = 4  # W = 2 wheelsets × 2 rails, contact p = 2w + rail
 P_A, P_B = 0, 2  # left-rail contacts of wheelset 0 (at A) and wheelset 1 (at B)
-
-
-def _cubic(c, rl, e, xi):
-    """Σ_j c[rl, e, j] ξ^j per mode (the kernel's ``_cubic``)."""
-    return np.einsum("jk,j->k", c[rl, e], xi ** np.arange(4))
 
 
 @pytest.fixture(scope="module")
@@ -112,41 +107,35 @@ def setup():
     return dict(tm=tm, fe=fe, xa=xa, xb=xb, es=es.astype(np.int64), xis=xis.astype(float), parts=parts, res_a=res_a)
 
 
-def _step(d, gam, es, xis, f_hz, res_own):
+def _step(d, output, es, xis, f_hz, res_own):
     """Step a rail force P(t) = sin(ωt) at contact A (the kernel's wheel force F_A = −P, the other
-    three contact forces zero) through ``kernel_multi._track_free_project`` / ``_track_update`` as
-    ``run_multi`` calls them: the outputs are taken with every force at its linear prediction
-    2F_n − F_{n−1}, the implicit part corrects the own wheelset's (y_A = proj_A + Σ_j comp_Aj (F − F_pred)
-    − res·F_A); at B, a contact of the other wheelset, the response is the stepped state's (what
-    the kernel carries into the next step and samples: ``_track_output``). Returns the complex
-    response (A, B) per unit P and the change between the last two windows."""
-    E, P12, P2 = track_propagators(d, H_S)
-    n = d.n_states
-    Zt, Zf = np.zeros(n, complex), np.empty(n, complex)
-    b_old = np.array([_cubic(d.beta, p % 2, es[p // 2], xis[p // 2]) for p in range(N_CONTACTS)])
-    b_new, g_new = np.empty_like(b_old), np.empty_like(b_old)
+    three contact forces zero) through ``kernel_track`` as ``run_multi`` calls it: ``sweep`` (the
+    outputs with every force at its linear prediction 2F_n − F_{n−1}), ``compliance`` (the implicit
+    part corrects the own wheelset's: y_A = proj_A + Σ_j comp_Aj (F − F_pred) − res·F_A) and
+    ``input_sum`` (the accepted step); at B, a contact of the other wheelset, the response is the
+    stepped state's (what the kernel carries into the next step and samples: ``output``). Returns
+    the complex response (A, B) per unit P and the change between the last two windows."""
+    td = kt.track_dir(d, H_S, output)
+    zfr, zfi, anr, ani, wr, wi, ur, ui = kt.empty_work(N_CONTACTS, d.n_states)
     proj, comp = np.empty(N_CONTACTS), np.empty((N_CONTACTS, 2))
-    gbuf = np.empty(N_CONTACTS, complex)
     n_steps = N_SETTLE + 2 * N_WINDOW
     t = H_S * np.arange(n_steps + 1)
     F = -np.sin(2 * np.pi * f_hz * t)
-    f_old, f_new, f_pred = np.zeros(N_CONTACTS), np.zeros(N_CONTACTS), np.zeros(N_CONTACTS)
+    f_new, f_pred = np.zeros(N_CONTACTS), np.zeros(N_CONTACTS)
     y = np.empty((n_steps, 2))
     own = 2 * (P_A // 2)
     for k in range(n_steps):
-        f_old[P_A], f_new[P_A] = F[k], F[k + 1]
+        f_new[P_A] = F[k + 1]
         f_pred[P_A] = 2 * F[k] - F[k - 1] if k > 0 else F[k]
-        km._track_free_project(
-            E, P12, P2, Zt, d.beta, gam, es, xis, b_old, f_old, f_pred, Zf, b_new, g_new, proj, comp, gbuf
-        )
+        kt.sweep(td, zfr, zfi, ur, ui, es, xis, f_pred, anr, ani, wr, wi, proj)
+        kt.compliance(td, es, xis, comp)
         y_a = proj[P_A] + sum(comp[P_A, j] * (f_new[own + j] - f_pred[own + j]) for j in range(2))
-        km._track_update(P2, Zt, Zf, b_new, f_new)
-        y_b = km._track_output(gam, P_B % 2, es[P_B // 2], xis[P_B // 2], Zt)
+        kt.input_sum(anr, ani, f_new, ur, ui)
+        y_b = kt.output(td, td.Sr, td.Si, anr, ani, P_B, zfr, zfi, ur, ui)
         y[k] = y_a - res_own * F[k + 1], y_b
-        b_old, b_new = b_new, b_old
     # the implicit output of the own contact is the updated state's: a mismatch would mean the step
     # compliance is wrong
-    state = km._track_output(gam, P_A % 2, es[P_A // 2], xis[P_A // 2], Zt) - res_own * F[-1]
+    state = kt.output(td, td.Sr, td.Si, anr, ani, P_A, zfr, zfi, ur, ui) - res_own * F[-1]
     assert state == pytest.approx(y[-1, 0], rel=1e-9, abs=1e-22)
 
     def dft(lo):
@@ -160,8 +149,8 @@ def _step(d, gam, es, xis, f_hz, res_own):
 
 def _stepped(s, damping):
     tp = s["parts"][damping]
-    z = [_step(tp.cz, tp.cz.gam_u, s["es"], s["xis"], f, s["res_a"]) for f in F_Z_HZ]
-    y = [_step(tp.cy, tp.cy.gam_v, s["es"], s["xis"], f, 0.0) for f in F_Y_HZ]
+    z = [_step(tp.cz, "u", s["es"], s["xis"], f, s["res_a"]) for f in F_Z_HZ]
+    y = [_step(tp.cy, "v", s["es"], s["xis"], f, 0.0) for f in F_Y_HZ]
     return {
         "z": (np.array([a for a, _ in z]), max(dd for _, dd in z)),
         "y": (np.array([a for a, _ in y]), max(dd for _, dd in y)),

@@ -1,0 +1,251 @@
+"""Compiled track sweep of the pass (numba): the modal track's share of one step, in real arithmetic.
+
+The track of one direction is n_h complex first-order modes z (``assembly.TrackDirection``):
+ż = λ z − Σ_p a_p(x_p) F_p, a rail output at contact p is Re Σ_k σ_k a_k(x_p) z_k. The input
+coefficient a(x) = V⁻¹[:, n:] s(x) and the output coefficient γ(x) = s(x)ᵀ V[:n] of a mode are
+proportional (σ_k = γ_k / a_k, constant along the rail) because the modal damping matrix is
+symmetric: the left eigenvector of the quadratic eigenproblem (λ² + λD + Ω²) φ = 0 is the
+right one transposed (``docs/theory/track.md`` §Complex modes). So one cubic per contact and
+mode is evaluated per step, not two.
+
+Arrays are structure-of-arrays (real and imaginary parts apart, the mode index last and
+contiguous) so that every loop below is a plain loop over modes that LLVM vectorises: a
+step is a handful of passes over a few kB, all in L1.
+
+A step, per direction. The state carried between steps is the free response z_f and the input
+u_n = −Σ a_p(x_n) F_p,n of the last step (z = z_f + hφ2 u, formed only when sampled), so that
+accepting a step is one pass: z_f,n+1 = e^{λh} z_f,n + (e^{λh} hφ2 + h(φ1 − φ2)) u_n.
+
+* ``sweep`` — the coefficients a_p at the new positions, the new free response, and the outputs
+  with every force at its prediction, proj_p = Re Σ σ a_p (z_f + hφ2 u_pred);
+* ``compliance`` — the step compliance between the two contacts of a wheelset,
+  comp_pq = −Re Σ_k σ_k hφ2_k a_p,k a_q,k (symmetric). Both contacts of a wheelset lie in the same
+  element, so comp_pq is a polynomial of degree 6 in ξ per element, tabulated once per step size
+  (``compliance_table``): no work per mode and step;
+* ``input_sum`` — accepting the step with the solved forces: u = −Σ a_p F_p.
+"""
+
+from __future__ import annotations
+
+from collections import namedtuple
+
+import numpy as np
+from numba import njit
+
+from .kernel import FAST
+
+#: One direction: E (e^{λh}), Q (e^{λh} hφ2 + h(φ1 − φ2)), P2 (hφ2), S (σ, the output the kernel
+#: uses), SP2 (σ·hφ2), U (σ of the sampled displacement), each split in real ``r`` and imaginary
+#: ``i`` (n_h,); A (2 rails, n_elem, 4, n_h) cubic coefficients in ξ of the input coefficient a;
+#: C (n_elem, 3, 7) the step compliances (rails 00, 01, 11) as polynomials in ξ (ascending);
+#: R (n_h,) ±1 and sym (1 or 0): on a track symmetric about its centre line every mode is
+#: symmetric or antisymmetric, a(rail 1) = R a(rail 0), and the sweep reads one rail's
+#: coefficients only (half the memory traffic of the step's largest loop).
+TrackDir = namedtuple("TrackDir", "Er Ei Qr Qi P2r P2i Sr Si SP2r SP2i Ur Ui Ar Ai C R sym")
+
+#: a mode is taken as (anti)symmetric between the rails when its two rails' coefficient tables
+#: agree to this relative norm (the eigensolver's round-off is ~1e-8 on a symmetric track)
+SYMMETRY_TOL = 1e-6
+
+
+def rail_symmetry(beta: np.ndarray) -> tuple[np.ndarray, float]:
+    """(R, err): R_k = ±1 the sign relating mode k's rail-1 coefficients to its rail-0 ones and
+    err the largest relative mismatch ‖β₁ − R β₀‖ / max(‖β₀‖, ‖β₁‖) over the modes."""
+    n = beta.shape[-1]
+    if n == 0:
+        return np.ones(0), 0.0
+    b0 = beta[0].reshape(-1, n)
+    b1 = beta[1].reshape(-1, n)
+    R = np.where(np.real(np.sum(np.conj(b0) * b1, axis=0)) >= 0.0, 1.0, -1.0)
+    scale = np.maximum(np.linalg.norm(b0, axis=0), np.linalg.norm(b1, axis=0))
+    err = np.linalg.norm(b1 - R * b0, axis=0) / np.where(scale > 0, scale, 1.0)
+    return R, float(err.max())
+
+
+def compliance_table(beta: np.ndarray, sp2: np.ndarray) -> np.ndarray:
+    """(n_elem, 3, 7) coefficients in ξ of comp_pq(ξ) = −Re Σ_k sp2_k β_p,k(ξ) β_q,k(ξ) for the rail
+    pairs (0, 0), (0, 1), (1, 1), from the cubic coefficients ``beta`` (2, n_elem, 4, n_h)."""
+    ne = beta.shape[1]
+    out = np.zeros((ne, 3, 7))
+    for j, (r1, r2) in enumerate(((0, 0), (0, 1), (1, 1))):
+        t = -np.real(np.einsum("eik,ejk,k->eij", beta[r1], beta[r2], sp2))
+        for i in range(4):
+            out[:, j, i : i + 4] += t[:, i, :]
+    return out
+
+
+def track_dir(d, h: float, output: str) -> TrackDir:
+    """Arrays of a ``TrackDirection`` ``d`` at step h [s]; ``output`` the rail output the contact
+    sees: ``u`` (displacement, vertical) or ``v`` (velocity, lateral). Sampled: displacement."""
+    from .discretise import phi_functions
+
+    e, p1, p2 = phi_functions(d.lam * h)
+    p12, p2 = h * (p1 - p2), h * p2
+    su = d.output_ratio
+    s = su if output == "u" else d.lam * su
+    R, err = rail_symmetry(d.beta)
+    beta = d.beta
+    Ar, Ai = d.input_coefficients_split
+    sym = err <= SYMMETRY_TOL
+    if sym:  # every use of rail 1 then sees exactly R · rail 0, the sweep's own rule
+        beta = np.stack([d.beta[0], R * d.beta[0]])
+        Ar, Ai = np.ascontiguousarray(beta.real), np.ascontiguousarray(beta.imag)
+    c = np.ascontiguousarray
+    parts = []
+    for a in (e, e * p2 + p12, p2, s, s * p2, su):
+        parts += [c(np.real(a)), c(np.imag(a))]
+    return TrackDir(*parts, Ar, Ai, compliance_table(beta, s * p2), R, int(sym))
+
+
+@njit(**FAST)
+def sweep(d, zfr, zfi, ur, ui, es, xis, f_pred, anr, ani, wr, wi, proj):
+    """Coefficients at the new positions, free response and projections (module docstring).
+    In: z_f (zfr, zfi) of the last step, overwritten by the new one; u_n (ur, ui); element and ξ
+    per wheelset (es, xis); f_pred (2W,) [N]. Out: a (anr, ani) (2W, n_h), proj (2W,) [m or m/s];
+    wr, wi work (n_h,)."""
+    Er, Ei, Qr, Qi, P2r, P2i, Sr, Si = d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7]
+    Ar, Ai, R, sym = d[12], d[13], d[15], d[16] == 1
+    n = len(zfr)
+    W = len(f_pred) // 2
+    for k in range(n):
+        wr[k] = 0.0
+        wi[k] = 0.0
+    for w in range(W):
+        # both rails of a wheelset share the element: one pass evaluates both cubics
+        e = es[w]
+        xi = xis[w]
+        p, q = 2 * w, 2 * w + 1
+        fp, fq = f_pred[p], f_pred[q]
+        c0r, c1r, c2r, c3r = Ar[0, e, 0], Ar[0, e, 1], Ar[0, e, 2], Ar[0, e, 3]
+        c0i, c1i, c2i, c3i = Ai[0, e, 0], Ai[0, e, 1], Ai[0, e, 2], Ai[0, e, 3]
+        if sym:
+            for k in range(n):
+                apr = c0r[k] + xi * (c1r[k] + xi * (c2r[k] + xi * c3r[k]))
+                api = c0i[k] + xi * (c1i[k] + xi * (c2i[k] + xi * c3i[k]))
+                aqr = R[k] * apr
+                aqi = R[k] * api
+                anr[p, k] = apr
+                ani[p, k] = api
+                anr[q, k] = aqr
+                ani[q, k] = aqi
+                wr[k] -= apr * fp + aqr * fq
+                wi[k] -= api * fp + aqi * fq
+            continue
+        d0r, d1r, d2r, d3r = Ar[1, e, 0], Ar[1, e, 1], Ar[1, e, 2], Ar[1, e, 3]
+        d0i, d1i, d2i, d3i = Ai[1, e, 0], Ai[1, e, 1], Ai[1, e, 2], Ai[1, e, 3]
+        for k in range(n):
+            apr = c0r[k] + xi * (c1r[k] + xi * (c2r[k] + xi * c3r[k]))
+            api = c0i[k] + xi * (c1i[k] + xi * (c2i[k] + xi * c3i[k]))
+            aqr = d0r[k] + xi * (d1r[k] + xi * (d2r[k] + xi * d3r[k]))
+            aqi = d0i[k] + xi * (d1i[k] + xi * (d2i[k] + xi * d3i[k]))
+            anr[p, k] = apr
+            ani[p, k] = api
+            anr[q, k] = aqr
+            ani[q, k] = aqi
+            wr[k] -= apr * fp + aqr * fq
+            wi[k] -= api * fp + aqi * fq
+    for k in range(n):
+        fr = Er[k] * zfr[k] - Ei[k] * zfi[k] + Qr[k] * ur[k] - Qi[k] * ui[k]
+        fi = Er[k] * zfi[k] + Ei[k] * zfr[k] + Qr[k] * ui[k] + Qi[k] * ur[k]
+        zfr[k] = fr
+        zfi[k] = fi
+        pr = fr + P2r[k] * wr[k] - P2i[k] * wi[k]
+        pi = fi + P2r[k] * wi[k] + P2i[k] * wr[k]
+        wr[k] = Sr[k] * pr - Si[k] * pi
+        wi[k] = Sr[k] * pi + Si[k] * pr
+    for w in range(W):
+        p, q = 2 * w, 2 * w + 1
+        s_p = 0.0
+        s_q = 0.0
+        for k in range(n):
+            s_p += anr[p, k] * wr[k] - ani[p, k] * wi[k]
+            s_q += anr[q, k] * wr[k] - ani[q, k] * wi[k]
+        proj[p] = s_p
+        proj[q] = s_q
+
+
+@njit(**FAST)
+def compliance(d, es, xis, comp):
+    """comp (2W, 2): the step compliance of each contact with its own wheelset's two, from the
+    table (module docstring) at each wheelset's element and ξ."""
+    C = d[14]
+    for w in range(len(es)):
+        e = es[w]
+        xi = xis[w]
+        for j in range(3):
+            acc = C[e, j, 6]
+            for m in range(5, -1, -1):
+                acc = acc * xi + C[e, j, m]
+            if j == 0:
+                comp[2 * w, 0] = acc
+            elif j == 1:
+                comp[2 * w, 1] = acc
+                comp[2 * w + 1, 0] = acc
+            else:
+                comp[2 * w + 1, 1] = acc
+
+
+@njit(**FAST)
+def input_sum(anr, ani, f, ur, ui):
+    """u = −Σ_p a_p F_p (n_h,): the modal input of the forces f (2W,) [N]; accepting a step."""
+    n = len(ur)
+    for w in range(len(f) // 2):
+        p, q = 2 * w, 2 * w + 1
+        fp, fq = f[p], f[q]
+        if w == 0:
+            for k in range(n):
+                ur[k] = -(anr[p, k] * fp + anr[q, k] * fq)
+                ui[k] = -(ani[p, k] * fp + ani[q, k] * fq)
+        else:
+            for k in range(n):
+                ur[k] -= anr[p, k] * fp + anr[q, k] * fq
+                ui[k] -= ani[p, k] * fp + ani[q, k] * fq
+
+
+@njit(**FAST)
+def free_of_state(d, zr, zi, ur, ui, zfr, zfi):
+    """z_f = z − hφ2 u: the carried free response of a state z with the input u (start of a run)."""
+    P2r, P2i = d[4], d[5]
+    for k in range(len(zr)):
+        zfr[k] = zr[k] - (P2r[k] * ur[k] - P2i[k] * ui[k])
+        zfi[k] = zi[k] - (P2r[k] * ui[k] + P2i[k] * ur[k])
+
+
+@njit(**FAST)
+def state(d, zfr, zfi, ur, ui, zr, zi):
+    """z = z_f + hφ2 u: the modal state after the accepted step."""
+    P2r, P2i = d[4], d[5]
+    for k in range(len(zr)):
+        zr[k] = zfr[k] + P2r[k] * ur[k] - P2i[k] * ui[k]
+        zi[k] = zfi[k] + P2r[k] * ui[k] + P2i[k] * ur[k]
+
+
+@njit(**FAST)
+def output(d, Sr, Si, anr, ani, p, zfr, zfi, ur, ui):
+    """Re Σ_k σ_k a_k z_k at contact p, z = z_f + hφ2 u (a from the last sweep): a rail output of
+    the state after the accepted step."""
+    P2r, P2i = d[4], d[5]
+    acc = 0.0
+    for k in range(len(zfr)):
+        zr = zfr[k] + P2r[k] * ur[k] - P2i[k] * ui[k]
+        zi = zfi[k] + P2r[k] * ui[k] + P2i[k] * ur[k]
+        gr = Sr[k] * anr[p, k] - Si[k] * ani[p, k]
+        gi = Sr[k] * ani[p, k] + Si[k] * anr[p, k]
+        acc += gr * zr - gi * zi
+    return acc
+
+
+@njit(**FAST)
+def coefficients(d, rl, e, xi, anr, ani, p):
+    """a at (rail rl, element e, ξ) into row p of (anr, ani)."""
+    Ar, Ai = d[12], d[13]
+    for k in range(Ar.shape[3]):
+        anr[p, k] = Ar[rl, e, 0, k] + xi * (Ar[rl, e, 1, k] + xi * (Ar[rl, e, 2, k] + xi * Ar[rl, e, 3, k]))
+        ani[p, k] = Ai[rl, e, 0, k] + xi * (Ai[rl, e, 1, k] + xi * (Ai[rl, e, 2, k] + xi * Ai[rl, e, 3, k]))
+
+
+@njit(**FAST)
+def empty_work(nc, n):
+    """Work arrays of one direction: zfr, zfi, anr, ani, wr, wi, ur, ui."""
+    z = np.zeros
+    return z(n), z(n), z((nc, n)), z((nc, n)), z(n), z(n), z(n), z(n)

@@ -45,7 +45,9 @@ def _pos_pow(x, p):
     return x**p
 
 
-_LAW = laws_for({"pos_pow": _pos_pow, "norm2": scalar.norm2, "select": scalar.select}, wrap=njit(**FAST))
+_LAW = laws_for(
+    {"pos_pow": _pos_pow, "norm2": scalar.norm2, "select": scalar.select}, wrap=njit(inline="always", **FAST)
+)
 _quantities = _LAW.contact_quantities
 _forces = _LAW.contact_forces
 _lag_time = _LAW.contact_lag_time
@@ -143,8 +145,10 @@ def _filter_step(k, N, u1, u0, x_old, x_new, fit_row, h, V):
 
 
 @njit(**FAST)
-def _contact_law(y, F_prev, fss_prev, consts, h, V, fit, xf, uf, out_F, out_aux, out_xf):
-    """Forces F (6) from the contact quantities y (per contact δ, ξ, η, φ) at t_{n+1}.
+def _contact_law(y, F_prev, fss_prev, consts, h, V, fit, xf, uf, out_F, out_aux, out_xf, w=0):
+    """Forces F (6) of wheelset ``w``'s two contacts from their contact quantities y (per contact
+    δ, ξ, η, φ) at t_{n+1}. Every array holds all wheelsets (contact p = 2w + c: y[4p:], F[3p:],
+    consts[p], xf[p], …): indexing, not slicing, keeps the Newton loop free of array views.
 
     Lag (``TAU_UNIT`` > 0): the tangential forces lag, ḟ = (f_ss − f)/τ, τ ∝ a ∝ N^⅓, with f_ss
     linear over the step (exact for that). Input filters (``TRANSIENT``): each pole state of the
@@ -152,29 +156,30 @@ def _contact_law(y, F_prev, fss_prev, consts, h, V, fit, xf, uf, out_F, out_aux,
     for that; τ_i = τ_i a/V at the new N, 0 without contact: x = u), written to ``out_xf``, and
     F = law(N_f, ξ_f, η_f, φ_f). out_aux per contact: the law's f_x, f_y and m_z."""
     for c in range(2):
-        k = consts[c]
+        p = 2 * w + c
+        k = consts[p]
         if k[TRANSIENT] > 0.5:
-            N = _normal_force(y[4 * c], k[HERTZ_C])
-            nf = _filter_step(k, N, N, uf[c, 0], xf[c, 0], out_xf[c, 0], fit[FIT_OF_INPUT[0]], h, V)
-            xif = _filter_step(k, N, y[4 * c + 1], uf[c, 1], xf[c, 1], out_xf[c, 1], fit[FIT_OF_INPUT[1]], h, V)
-            etaf = _filter_step(k, N, y[4 * c + 2], uf[c, 2], xf[c, 2], out_xf[c, 2], fit[FIT_OF_INPUT[2]], h, V)
-            phif = _filter_step(k, N, y[4 * c + 3], uf[c, 3], xf[c, 3], out_xf[c, 3], fit[FIT_OF_INPUT[3]], h, V)
+            N = _normal_force(y[4 * p], k[HERTZ_C])
+            nf = _filter_step(k, N, N, uf[p, 0], xf[p, 0], out_xf[p, 0], fit[FIT_OF_INPUT[0]], h, V)
+            xif = _filter_step(k, N, y[4 * p + 1], uf[p, 1], xf[p, 1], out_xf[p, 1], fit[FIT_OF_INPUT[1]], h, V)
+            etaf = _filter_step(k, N, y[4 * p + 2], uf[p, 2], xf[p, 2], out_xf[p, 2], fit[FIT_OF_INPUT[2]], h, V)
+            phif = _filter_step(k, N, y[4 * p + 3], uf[p, 3], xf[p, 3], out_xf[p, 3], fit[FIT_OF_INPUT[3]], h, V)
             fx, fy, mz = _forces_at(k, N, nf, xif, etaf, phif)
             gx, gy = fx, fy
         else:
-            fx, fy, N, mz = _forces(k, y[4 * c], y[4 * c + 1], y[4 * c + 2], y[4 * c + 3])
+            fx, fy, N, mz = _forces(k, y[4 * p], y[4 * p + 1], y[4 * p + 2], y[4 * p + 3])
             tau = _lag_time(k, N)
             if tau > 0.0:
                 r = h / tau
                 e = math.exp(-r)
-                w = 1.0 - (1.0 - e) / r
-                gx = e * F_prev[3 * c] + (1.0 - e) * fss_prev[3 * c] + w * (fx - fss_prev[3 * c])
-                gy = e * F_prev[3 * c + 1] + (1.0 - e) * fss_prev[3 * c + 1] + w * (fy - fss_prev[3 * c + 1])
+                wt = 1.0 - (1.0 - e) / r
+                gx = e * F_prev[3 * p] + (1.0 - e) * fss_prev[3 * p] + wt * (fx - fss_prev[3 * p])
+                gy = e * F_prev[3 * p + 1] + (1.0 - e) * fss_prev[3 * p + 1] + wt * (fy - fss_prev[3 * p + 1])
             else:
                 gx, gy = fx, fy
-        out_F[3 * c] = gx
-        out_F[3 * c + 1] = gy
-        out_F[3 * c + 2] = N
-        out_aux[3 * c] = fx
-        out_aux[3 * c + 1] = fy
-        out_aux[3 * c + 2] = mz
+        out_F[3 * p] = gx
+        out_F[3 * p + 1] = gy
+        out_F[3 * p + 2] = N
+        out_aux[3 * p] = fx
+        out_aux[3 * p + 1] = fy
+        out_aux[3 * p + 2] = mz

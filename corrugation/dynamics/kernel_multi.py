@@ -154,19 +154,19 @@ def _run(
     rres = np.empty(nc)
     y = np.empty(ny8)
     yf = np.empty(ny8)
-    ysave = np.empty(8)
+    ysave = np.empty(ny8)
     Sblk = np.empty((W, 8, 6))
     Fn = np.empty(nf)
     Ft = np.empty(nf)
-    Ftmp = np.empty(6)
+    Ftmp = np.empty(nf)
     aux = np.empty(nf)
-    auxt = np.empty(6)
+    auxt = np.empty(nf)
     res = np.empty(6)
     dxv = np.empty(6)
     Jf = np.empty((W, 6, 6))  # the chord Jacobian per wheelset, LU-factorised
     piv = np.zeros((W, 6), dtype=np.int64)
     xf_new = np.empty_like(xf)
-    xf_tmp = np.empty((2, xf.shape[1], xf.shape[2]))
+    xf_tmp = np.empty_like(xf)
     fj_pred = np.empty(6)
     wj_new = np.empty((W, N_JOURNAL))
     ZF_new = np.empty(mf, dtype=np.complex128)
@@ -200,8 +200,8 @@ def _run(
     for p in range(nc):
         f_old_z[p] = F[3 * p + 2]
         f_old_y[p] = F[3 * p + 1]
-    kt.input_sum(anrz, aniz, f_old_z, urz, uiz)
-    kt.input_sum(anry, aniy, f_old_y, ury, uiy)
+    kt.input_sum(tdz, anrz, aniz, f_old_z, urz, uiz)
+    kt.input_sum(tdy, anry, aniy, f_old_y, ury, uiy)
     kt.free_of_state(tdz, zzr, zzi, urz, uiz, zfrz, zfiz)
     kt.free_of_state(tdy, zyr, zyi, ury, uiy, zfry, zfiy)
     ns = 0
@@ -310,11 +310,7 @@ def _run(
             scale = 1.0
             err = 0.0
             for w in range(W):
-                _contact_law(
-                    y[8 * w : 8 * w + 8], F[6 * w : 6 * w + 6], fss[6 * w : 6 * w + 6], consts[2 * w : 2 * w + 2],
-                    h, V, fit, xf[2 * w : 2 * w + 2], uf[2 * w : 2 * w + 2], Ft[6 * w : 6 * w + 6],
-                    aux[6 * w : 6 * w + 6], xf_new[2 * w : 2 * w + 2],
-                )  # fmt: skip
+                _contact_law(y, F, fss, consts, h, V, fit, xf, uf, Ft, aux, xf_new, w)
             for j in range(nf):
                 scale = max(scale, abs(Ft[j]))
                 err = max(err, abs(Fn[j] - Ft[j]))
@@ -330,13 +326,10 @@ def _run(
                     for j in range(6):
                         dF = 1e-7 * max(abs(Fn[o6 + j]), 1.0)
                         for r in range(8):
-                            ysave[r] = y[8 * w + r] + Sblk[w, r, j] * dF
-                        _contact_law(
-                            ysave, F[o6 : o6 + 6], fss[o6 : o6 + 6], consts[2 * w : 2 * w + 2], h, V, fit,
-                            xf[2 * w : 2 * w + 2], uf[2 * w : 2 * w + 2], Ftmp, auxt, xf_tmp,
-                        )  # fmt: skip
+                            ysave[8 * w + r] = y[8 * w + r] + Sblk[w, r, j] * dF
+                        _contact_law(ysave, F, fss, consts, h, V, fit, xf, uf, Ftmp, auxt, xf_tmp, w)
                         for r in range(6):
-                            Jf[w, r, j] = (1.0 if r == j else 0.0) - (Ftmp[r] - Ft[o6 + r]) / dF
+                            Jf[w, r, j] = (1.0 if r == j else 0.0) - (Ftmp[o6 + r] - Ft[o6 + r]) / dF
                     _lu_factor(Jf[w], piv[w])
                 for r in range(6):
                     res[r] = Ft[o6 + r] - Fn[o6 + r]
@@ -361,8 +354,8 @@ def _run(
         for p in range(nc):
             f_new_z[p] = Fn[3 * p + 2]
             f_new_y[p] = Fn[3 * p + 1]
-        kt.input_sum(anrz, aniz, f_new_z, urz, uiz)
-        kt.input_sum(anry, aniy, f_new_y, ury, uiy)
+        kt.input_sum(tdz, anrz, aniz, f_new_z, urz, uiz)
+        kt.input_sum(tdy, anry, aniy, f_new_y, ury, uiy)
         for j in range(nf):
             F_prev[j] = F[j]
             F[j] = Fn[j]

@@ -116,28 +116,21 @@ def sweep(d, zfr, zfi, ur, ui, es, xis, f_pred, anr, ani, wr, wi, proj):
         xi = xis[w]
         p, q = 2 * w, 2 * w + 1
         fp, fq = f_pred[p], f_pred[q]
-        c0r, c1r, c2r, c3r = Ar[0, e, 0], Ar[0, e, 1], Ar[0, e, 2], Ar[0, e, 3]
-        c0i, c1i, c2i, c3i = Ai[0, e, 0], Ai[0, e, 1], Ai[0, e, 2], Ai[0, e, 3]
-        if sym:
+        if sym:  # rail 1 is R · rail 0: its row of (anr, ani) is not written (consumers use R)
             for k in range(n):
-                apr = c0r[k] + xi * (c1r[k] + xi * (c2r[k] + xi * c3r[k]))
-                api = c0i[k] + xi * (c1i[k] + xi * (c2i[k] + xi * c3i[k]))
-                aqr = R[k] * apr
-                aqi = R[k] * api
+                apr = Ar[0, e, 0, k] + xi * (Ar[0, e, 1, k] + xi * (Ar[0, e, 2, k] + xi * Ar[0, e, 3, k]))
+                api = Ai[0, e, 0, k] + xi * (Ai[0, e, 1, k] + xi * (Ai[0, e, 2, k] + xi * Ai[0, e, 3, k]))
                 anr[p, k] = apr
                 ani[p, k] = api
-                anr[q, k] = aqr
-                ani[q, k] = aqi
-                wr[k] -= apr * fp + aqr * fq
-                wi[k] -= api * fp + aqi * fq
+                g = fp + R[k] * fq
+                wr[k] -= apr * g
+                wi[k] -= api * g
             continue
-        d0r, d1r, d2r, d3r = Ar[1, e, 0], Ar[1, e, 1], Ar[1, e, 2], Ar[1, e, 3]
-        d0i, d1i, d2i, d3i = Ai[1, e, 0], Ai[1, e, 1], Ai[1, e, 2], Ai[1, e, 3]
         for k in range(n):
-            apr = c0r[k] + xi * (c1r[k] + xi * (c2r[k] + xi * c3r[k]))
-            api = c0i[k] + xi * (c1i[k] + xi * (c2i[k] + xi * c3i[k]))
-            aqr = d0r[k] + xi * (d1r[k] + xi * (d2r[k] + xi * d3r[k]))
-            aqi = d0i[k] + xi * (d1i[k] + xi * (d2i[k] + xi * d3i[k]))
+            apr = Ar[0, e, 0, k] + xi * (Ar[0, e, 1, k] + xi * (Ar[0, e, 2, k] + xi * Ar[0, e, 3, k]))
+            api = Ai[0, e, 0, k] + xi * (Ai[0, e, 1, k] + xi * (Ai[0, e, 2, k] + xi * Ai[0, e, 3, k]))
+            aqr = Ar[1, e, 0, k] + xi * (Ar[1, e, 1, k] + xi * (Ar[1, e, 2, k] + xi * Ar[1, e, 3, k]))
+            aqi = Ai[1, e, 0, k] + xi * (Ai[1, e, 1, k] + xi * (Ai[1, e, 2, k] + xi * Ai[1, e, 3, k]))
             anr[p, k] = apr
             ani[p, k] = api
             anr[q, k] = aqr
@@ -157,9 +150,15 @@ def sweep(d, zfr, zfi, ur, ui, es, xis, f_pred, anr, ani, wr, wi, proj):
         p, q = 2 * w, 2 * w + 1
         s_p = 0.0
         s_q = 0.0
-        for k in range(n):
-            s_p += anr[p, k] * wr[k] - ani[p, k] * wi[k]
-            s_q += anr[q, k] * wr[k] - ani[q, k] * wi[k]
+        if sym:
+            for k in range(n):
+                v = anr[p, k] * wr[k] - ani[p, k] * wi[k]
+                s_p += v
+                s_q += R[k] * v
+        else:
+            for k in range(n):
+                s_p += anr[p, k] * wr[k] - ani[p, k] * wi[k]
+                s_q += anr[q, k] * wr[k] - ani[q, k] * wi[k]
         proj[p] = s_p
         proj[q] = s_q
 
@@ -186,13 +185,23 @@ def compliance(d, es, xis, comp):
 
 
 @njit(**FAST)
-def input_sum(anr, ani, f, ur, ui):
+def input_sum(d, anr, ani, f, ur, ui):
     """u = −Σ_p a_p F_p (n_h,): the modal input of the forces f (2W,) [N]; accepting a step."""
+    R, sym = d[15], d[16] == 1
     n = len(ur)
     for w in range(len(f) // 2):
         p, q = 2 * w, 2 * w + 1
         fp, fq = f[p], f[q]
-        if w == 0:
+        if sym:
+            for k in range(n):
+                g = fp + R[k] * fq
+                if w == 0:
+                    ur[k] = -anr[p, k] * g
+                    ui[k] = -ani[p, k] * g
+                else:
+                    ur[k] -= anr[p, k] * g
+                    ui[k] -= ani[p, k] * g
+        elif w == 0:
             for k in range(n):
                 ur[k] = -(anr[p, k] * fp + anr[q, k] * fq)
                 ui[k] = -(ani[p, k] * fp + ani[q, k] * fq)
@@ -224,14 +233,19 @@ def state(d, zfr, zfi, ur, ui, zr, zi):
 def output(d, Sr, Si, anr, ani, p, zfr, zfi, ur, ui):
     """Re Σ_k σ_k a_k z_k at contact p, z = z_f + hφ2 u (a from the last sweep): a rail output of
     the state after the accepted step."""
-    P2r, P2i = d[4], d[5]
+    P2r, P2i, R = d[4], d[5], d[15]
+    row = p
+    mirrored = d[16] == 1 and p % 2 == 1  # rail 1 on a symmetric track: R · rail 0
+    if mirrored:
+        row = p - 1
     acc = 0.0
     for k in range(len(zfr)):
         zr = zfr[k] + P2r[k] * ur[k] - P2i[k] * ui[k]
         zi = zfi[k] + P2r[k] * ui[k] + P2i[k] * ur[k]
-        gr = Sr[k] * anr[p, k] - Si[k] * ani[p, k]
-        gi = Sr[k] * ani[p, k] + Si[k] * anr[p, k]
-        acc += gr * zr - gi * zi
+        gr = Sr[k] * anr[row, k] - Si[k] * ani[row, k]
+        gi = Sr[k] * ani[row, k] + Si[k] * anr[row, k]
+        v = gr * zr - gi * zi
+        acc += R[k] * v if mirrored else v
     return acc
 
 

@@ -11,8 +11,9 @@ References:
 * ``test_symmetric_track_modes`` — on a track symmetric about its centre line each mode is
   symmetric or antisymmetric between the rails (the symmetry group of the model); the sweep's
   one-rail path relies on it. Mismatch below the kernel's tolerance 1e-6 (measured 5e-8).
-* ``test_symmetric_path_equals_general_path`` — the one-rail path against the two-rail loop
-  on the same (symmetrised) tables: equal to round-off (1e-12 relative).
+* ``test_symmetric_path_equals_general_path`` — the one-rail path (sweep, accepted input,
+  sampled outputs) against the two-rail loop on the same (symmetrised) tables: equal to
+  round-off (1e-12 relative).
 * ``test_compliance_table_equals_mode_sum`` — the degree-6 polynomial table against the direct
   sum −Re Σ σ hφ2 β_p β_q over the modes at random ξ: 1e-10 relative (round-off of a
   polynomial in ξ ∈ [0, 1] with coefficients of one magnitude).
@@ -36,9 +37,7 @@ H_S = 4e-5
 
 @pytest.fixture(scope="module")
 def part():
-    tm = build_modal_model(
-        build_track_fe(load_track(ROOT / "configs/tracks/standard_ballasted.yaml", ["bays=40"]))
-    )
+    tm = build_modal_model(build_track_fe(load_track(ROOT / "configs/tracks/standard_ballasted.yaml", ["bays=40"])))
     x = tm.fe.node_x_m
     return build_track_part(tm, ("left", "right"), (x[0] + 1.0, x[-1] - 1.0), False, True)
 
@@ -72,7 +71,9 @@ def _sweep(td, n, es, xis, f):
     zfr[:], zfi[:], ur[:], ui[:] = rng.normal(size=(4, n)) * 1e-6
     proj = np.empty(len(f))
     kt.sweep(td, zfr, zfi, ur, ui, es, xis, f, anr, ani, wr, wi, proj)
-    return proj, zfr, anr
+    kt.input_sum(td, anr, ani, f, ur, ui)
+    outs = [kt.output(td, td.Ur, td.Ui, anr, ani, p, zfr, zfi, ur, ui) for p in range(len(f))]
+    return proj, zfr, ur, np.array(outs)
 
 
 def test_symmetric_path_equals_general_path(part):

@@ -130,7 +130,7 @@ def _step(d, output, es, xis, f_hz, res_own):
         kt.sweep(td, zfr, zfi, ur, ui, es, xis, f_pred, anr, ani, wr, wi, proj)
         kt.compliance(td, es, xis, comp)
         y_a = proj[P_A] + sum(comp[P_A, j] * (f_new[own + j] - f_pred[own + j]) for j in range(2))
-        kt.input_sum(anr, ani, f_new, ur, ui)
+        kt.input_sum(td, anr, ani, f_new, ur, ui)
         y_b = kt.output(td, td.Sr, td.Si, anr, ani, P_B, zfr, zfi, ur, ui)
         y[k] = y_a - res_own * F[k + 1], y_b
     # the implicit output of the own contact is the updated state's: a mismatch would mean the step

@@ -8,7 +8,10 @@ reference (rtol 1e-10); solve_ivp's tolerance is the loosest whose error is not 
 the production integrator's. solve_ivp is timed on that window (its cost per simulated
 second is steady), the production integrator on the whole pass. Median of 3 runs.
 
-Prints ``pass_benchmark: realtime_factor=<x> speedup_vs_solve_ivp=<y> flop_fraction=<z>``.
+Also the complete contact (exact-theory transient fit in the pass, local wear inside the patch):
+real-time factor of the stepping and of the whole pass with its wear (target ≥ 3).
+
+Prints ``pass_benchmark: realtime_factor=<x> speedup_vs_solve_ivp=<y> flop_fraction=<z>`` last.
 """
 
 from __future__ import annotations
@@ -28,9 +31,11 @@ from corrugation.growth import roughness as R
 from corrugation.io.schema_contact import load_contact
 from corrugation.io.schema_track import load_track
 from corrugation.io.schema_vehicle import load_vehicle
+from corrugation.io.schema_wear import load_wear
 from corrugation.io.schema_wheelset import load_wheelset
 from corrugation.track.assembly import build_track_fe
 from corrugation.track.modal import build_modal_model
+from corrugation.wear.base import wear_law_from_params
 from corrugation.wheelset.build import build_wheelset
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -60,13 +65,19 @@ def system_for(ws, tm, cp, veh, duration, dt):
 
 
 def flops_per_step(system) -> float:
-    """Operation count of one kernel step (multiply–adds count 2)."""
+    """Operation count of one kernel step (a multiply–add counts 2; complex × complex 8, complex ×
+    real 4), for the structure of ``kernel_multi`` / ``kernel_track``."""
     m = int(np.sum(system.wheelset.lam.imag >= -1e-9))  # conjugate-half modes
     n_out = system.wheelset.C.shape[0]
-    nt = len(system.track.idx_z) + len(system.track.idx_y)
-    wheel = m * (6 * 8 + 2 * 8) + n_out * m * 4 + m * 6 * 8  # free input, propagation, outputs, update
-    track = nt * (2 * 6 + 12 + 10 + 8)  # shapes (2 rails), free, projection, update
-    contact = 3.2 * (8 * 6 * 2 + 2 * 60) + 6 * 6 * 4  # ~3.2 iterations, law, small solve
+    nt = len(system.track.cz.lam) + len(system.track.cy.lam)  # complex track modes
+    # free response (E z 8, P12 u 8, + b0 2), outputs (n_out real dots of 2 m), accept (6 inputs, z 8)
+    wheel = m * (18 + 4 * n_out + 6 * 4 + 8)
+    # per mode and direction, one wheelset on a symmetric track: cubic of one rail (2 × 6), input
+    # of both rails (6), free response E z_f + Q u (16) + prediction hφ2 u_pred (8) + σ (8),
+    # projections (7), accepted input (6)
+    track = nt * (12 + 6 + 32 + 7 + 6)
+    # ~3 Newton iterations: affine outputs (8 × 6), the law for two contacts (~60 each), LU solve
+    contact = 3.0 * (8 * 6 * 2 + 2 * 60 + 6 * 6 * 2) + 14 * 10
     return float(wheel + track + contact)
 
 
@@ -81,6 +92,26 @@ def peak_flops() -> float:
     except OSError:
         pass
     return 16.0 * mhz * 1e6
+
+
+def complete_contact(ws, tm, veh, rough) -> tuple[float, float]:
+    """Real-time factors (whole pass with its wear, stepping alone) of the standard pass with the
+    complete contact: ``non_steady.model: exact_fit`` in the pass and ``wear_model: local``."""
+    cp = load_contact(ROOT / "configs/contact/pass_she.yaml", ["non_steady.model=exact_fit"])
+    law = wear_law_from_params(load_wear(ROOT / "configs/wear/jendel_archard.yaml"))
+    L = float(tm.fe.node_x_m[-1])
+    op = OperatingParams(30.0, 4000.0)
+    x0 = 0.5 * (L - op.speed_m_s * T_PASS)
+    st = PassSettings(dt_s=DT, duration_s=T_PASS, sample_every=5, static_correction=False, wear_model="local")
+    s = build_coupled(ws, tm, (ContactModel(cp), ContactModel(cp)), veh, op, st, (x0 - 0.1, x0 + 30 * T_PASS + 0.1))
+    run_pass(s, rough, x0, wear_law=law)  # compile / warm
+    walls, steps = [], []
+    for _ in range(3):
+        t0 = time.perf_counter()
+        r = run_pass(s, rough, x0, wear_law=law)
+        walls.append(time.perf_counter() - t0)
+        steps.append(r.info.extra["stepping_time_s"])
+    return T_PASS / statistics.median(walls), T_PASS / statistics.median(steps)
 
 
 def main():
@@ -140,6 +171,11 @@ def main():
         walls.append(time.perf_counter() - t0)
     rtf_ivp = T_WINDOW / statistics.median(walls)
     speedup = rtf / rtf_ivp
+    complete_rtf, complete_step_rtf = complete_contact(ws, tm, veh, rough)
+    print(
+        f"complete contact (exact-theory transient fit + local wear inside the patch): {complete_step_rtf:.2f}× "
+        f"real time stepping, {complete_rtf:.2f}× with the local wear (median of 3)"
+    )
     fl = flops_per_step(system)
     frac = fl / (us_step * 1e-6) / peak_flops()
     print(f"solve_ivp at equal accuracy (rtol {rtol:g}): {rtf_ivp:.2e}× real time")

@@ -10,6 +10,8 @@
 ``steady``         steady state with the track frozen at one position
 ``kernel``         compiled (numba) pieces of the kernel: contact law step, small solve
 ``kernel_multi``   the stepping kernel (numba): W ≥ 1 wheelsets, shared track, frames
+``kernel_track``   the kernel's track sweep: complex modes in real arrays, tabulated
+                   step compliances, one rail's coefficients on a symmetric track
 ``vehicle_system`` several wheelsets on one track, their offsets, bogie frames
 ``run``            one pass of one wheelset: steady start, kernel chunks → ``PassResult``
 ``run_multi``      a pass of several wheelsets: joint steady state, merged results

@@ -10,6 +10,7 @@ only watch. The stepping is ``kernel_multi``'s (one wheelset under a fixed frame
 from __future__ import annotations
 
 import time
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
@@ -327,13 +328,16 @@ def _local_wear(system: CoupledSystem, c: dict, wear_law):
     keys = ("normal_force_n", "xi", "eta", "phi_1_m") + (("a_m", "b_m") if "a_m" in c else ())
     if st.local_normal in ("nonhertz_fast", "exact"):
         keys += ("roughness_m",)  # the roughness the pass saw enters the KP / exact gap
-    grids, depths = [], []
-    for k, m in enumerate(system.contact.models):
+
+    def one(k):
         h = {key: c[key][:, k] for key in keys}
-        s, d = local_wear_resampled(
+        m = system.contact.models[k]
+        return local_wear_resampled(
             c["x_m"], h, m, wear_law, system.speed_m_s, strips=st.wear_strips, normal=st.local_normal
         )
-        grids.append(s)
-        depths.append(d)
+
+    # the two contacts' patches are independent and their kernels release the GIL: one thread each
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        grids, depths = zip(*pool.map(one, range(len(system.contact.models))))
     s = grids[0] if len(grids[0]) >= len(grids[1]) else grids[1]
     return s.copy(), np.array([np.interp(s, g, d) for g, d in zip(grids, depths)])

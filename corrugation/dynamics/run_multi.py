@@ -85,29 +85,40 @@ def joint_steady(vsys: VehicleSystem, x0: float, roughness: RoughnessProfile, to
 _PROPAGATORS: dict[int, dict] = {}
 
 
+def _memo(obj, key, make):
+    """``make()`` memoised per (object, key); the entry goes with the object. The parts of a
+    system (wheelset, track directions) outlive the per-pass vehicle system that wraps them, so
+    a growth study discretises them once, not once per pass."""
+    cache = _PROPAGATORS.get(id(obj))
+    if cache is None:
+        cache = _PROPAGATORS[id(obj)] = {}
+        weakref.finalize(obj, _PROPAGATORS.pop, id(obj), None)
+    if key not in cache:
+        cache[key] = make()
+    return cache[key]
+
+
 def _discrete(vsys: VehicleSystem, h: float):
     """Per-wheelset propagators of [contact forces, journal forces] → [contacts, δΩ, yaw, journals],
-    the frames' and the track's, memoised per (system, h)."""
-    key = id(vsys)
-    cache = _PROPAGATORS.get(key)
-    if cache is None:
-        cache = _PROPAGATORS[key] = {}
-        weakref.finalize(vsys, _PROPAGATORS.pop, key, None)
-    if h not in cache:
-        wheel = []
-        for s, Bj, Cj in zip(vsys.systems, *_journals(vsys)):
-            w = s.wheelset
+    the frames' and the track's, memoised per (part, h)."""
+    wheel = []
+    for s, Bj, Cj in zip(vsys.systems, *_journals(vsys)):
+        w = s.wheelset
+
+        def make(w=w, Bj=Bj, Cj=Cj):
             aug = SimpleNamespace(
                 lam=w.lam, V=w.V, Vinv=w.Vinv, B=np.hstack([w.B, Bj]), b0=w.b0, C=np.vstack([w.C, Cj])
             )
-            wheel.append(wheelset_discrete(aug, h))
-        frames = [
-            wheelset_discrete(SimpleNamespace(lam=f.lam, V=f.V, Vinv=f.Vinv, B=f.B, b0=f.b0, C=f.C), h)
-            for f in vsys.frames
-        ]
-        tp = vsys.track
-        cache[h] = (wheel, frames, kt.track_dir(tp.cz, h, "u"), kt.track_dir(tp.cy, h, "v"))
-    return cache[h]
+            return wheelset_discrete(aug, h)
+
+        wheel.append(_memo(w, ("wheelset", h, Bj.shape, Bj.tobytes(), Cj.tobytes(), w.b0.tobytes()), make))
+    frames = [
+        wheelset_discrete(SimpleNamespace(lam=f.lam, V=f.V, Vinv=f.Vinv, B=f.B, b0=f.b0, C=f.C), h) for f in vsys.frames
+    ]
+    tp = vsys.track
+    tz = _memo(tp.cz, ("track", h, "u"), lambda: kt.track_dir(tp.cz, h, "u"))
+    ty = _memo(tp.cy, ("track", h, "v"), lambda: kt.track_dir(tp.cy, h, "v"))
+    return wheel, frames, tz, ty
 
 
 def _journals(vsys: VehicleSystem):

@@ -24,6 +24,8 @@ noise bandwidth: for order n, ENBW/B = (π/2n)/sin(π/2n) = 1.047 at n = 3 (+0.2
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import numpy as np
 from scipy.signal import butter, sosfilt
 
@@ -37,12 +39,21 @@ FILTER_ORDER = 3  # IEC 61260-1: order-3 Butterworth one-third octave band filte
 
 
 def band_filter_sos(band_index: int, ds_m: float, order: int = FILTER_ORDER) -> np.ndarray:
-    """Second-order sections of the band-pass of band ``band_index`` at spacing ``ds_m`` [m]."""
+    """Second-order sections of the band-pass of band ``band_index`` at spacing ``ds_m`` [m]
+    (designed once per band and spacing: a growth study takes the spectrum of every update with
+    the same filters; a copy, since ``sosfilt`` wants a writable array)."""
+    return _sos(int(band_index), float(ds_m), int(order)).copy()
+
+
+@lru_cache(maxsize=512)
+def _sos(band_index: int, ds_m: float, order: int) -> np.ndarray:
     lo, hi = band_edges_wavenumber(band_index)
     nyquist = 0.5 / ds_m
     if float(hi) >= nyquist:
         raise CorrugationError(f"band {nominal_wavelength_m(band_index):g} m lies above the Nyquist wavenumber")
-    return butter(order, [float(lo), float(hi)], btype="bandpass", fs=1.0 / ds_m, output="sos")
+    sos = butter(order, [float(lo), float(hi)], btype="bandpass", fs=1.0 / ds_m, output="sos")
+    sos.flags.writeable = False
+    return sos
 
 
 def band_levels_filterbank(

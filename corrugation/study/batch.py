@@ -29,6 +29,7 @@ import traceback
 from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor, as_completed
 from concurrent.futures.process import BrokenProcessPool
+from contextlib import contextmanager
 from dataclasses import asdict, dataclass
 from importlib import import_module
 from pathlib import Path
@@ -274,6 +275,29 @@ def _notify(on_done, outcome, results, total):
         on_done(outcome, len(results), total)
 
 
+#: the thread-count variables of the BLAS and OpenMP runtimes numpy and scipy may load
+_BLAS_THREAD_VARS = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
+
+
+@contextmanager
+def _blas_threads(n: int):
+    """Spawned workers inherit the environment: cap each one's BLAS threads at ``n`` so that
+    workers × threads ≤ cores (an eigensolver with 2 threads in each of 2 workers makes 4
+    busy threads on 2 cores, and the spinning BLAS threads slow the other worker's pass). A
+    variable the user set is kept."""
+    saved = {k: os.environ.get(k) for k in _BLAS_THREAD_VARS}
+    for k in _BLAS_THREAD_VARS:
+        os.environ.setdefault(k, str(n))
+    try:
+        yield
+    finally:
+        for k, v in saved.items():
+            if v is None:
+                os.environ.pop(k, None)
+            else:
+                os.environ[k] = v
+
+
 def _run_local(jobs, args, workers, on_done) -> dict[str, Outcome]:
     import multiprocessing as mp
 
@@ -282,7 +306,11 @@ def _run_local(jobs, args, workers, on_done) -> dict[str, Outcome]:
     ctx = mp.get_context("spawn")
     results: dict[str, Outcome] = {}
     broken: list[tuple[str, str]] = []
-    with ProcessPoolExecutor(max_workers=min(workers, len(jobs)), mp_context=ctx) as pool:
+    n_proc = min(workers, len(jobs))
+    with (
+        _blas_threads(max(1, (os.cpu_count() or 1) // n_proc)),
+        ProcessPoolExecutor(max_workers=n_proc, mp_context=ctx) as pool,
+    ):
         futs = {pool.submit(run_one, p, o, ov, *args): (p, o, ov) for p, o, ov in jobs}
         for fut in as_completed(futs):
             p, o, ov = futs[fut]

@@ -72,7 +72,7 @@ LOCAL_NORMALS = ("hertz", "nonhertz_fast", "exact")
 MIN_CELLS_ALONG = 6
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def _chunk(n0, n1, normal, a, b, flex, cre, x, y, parabolic, tx, ty, work, p_out, t_out, s_out):
     """Transient steps n0..n1-1; fills pressure, |τ| and |slip| per step (m, nx, ny); carries (tx, ty)."""
     nx, ny = tx.shape

@@ -114,7 +114,7 @@ def _flex_of_patch(half, area, g, k0, ctab, fl):
         fl[0, j], fl[1, j], fl[2, j] = l1 * f1, l2 * f1, l3 * f3
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def kp_chunk(
     n0,
     n1,

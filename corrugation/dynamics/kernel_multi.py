@@ -191,6 +191,8 @@ def _run(
                 CwI[w, r, k] = Cw[w, r, k].imag
     ZfR = np.empty(m)
     ZfI = np.empty(m)
+    ury_s = np.empty(nc)  # sampled rail outputs under the contacts (lateral, vertical)
+    urz_s = np.empty(nc)
     x_start = x0 + V * t0
     for w in range(W):
         e0, xi0 = _element(node_x, x_start - offset[w])
@@ -396,12 +398,23 @@ def _run(
         if (step + 1) % sample_every == 0 and ns < len(o_t):
             o_t[ns] = t1
             o_x[ns] = x1
+            kt.outputs(tdy, tdy.Ur, tdy.Ui, anry, aniy, zfry, zfiy, ury, uiy, ury_s)
+            kt.outputs(tdz, tdz.Ur, tdz.Ui, anrz, aniz, zfrz, zfiz, urz, uiz, urz_s)
             for j in range(nf):
                 o_F[ns, j] = Fn[j]
                 o_aux[ns, j] = aux[j]
             for w in range(W):
+                for k in range(m):
+                    ZfR[k] = Z[w, k].real
+                    ZfI[k] = Z[w, k].imag
                 for r in range(n_out):
-                    o_w[ns, w, r] = _re_dot(Cw[w, r], Z[w])
+                    if r < i_j:
+                        acc = 0.0
+                        for k in range(m):
+                            acc += CwR[w, r, k] * ZfR[k] - CwI[w, r, k] * ZfI[k]
+                        o_w[ns, w, r] = acc
+                    else:
+                        o_w[ns, w, r] = _re_dot(Cw[w, r], Z[w])
                 for k in range(m):
                     o_Z[ns, w, k] = Z[w, k]
                     if not (math.isfinite(Z[w, k].real) and math.isfinite(Z[w, k].imag)):
@@ -417,8 +430,7 @@ def _run(
                     for a in range(3):
                         o_uw[ns, p, a] = o_w[ns, w, OUT_W * c + a]
                     o_ur[ns, p, 0] = 0.0
-                    o_ur[ns, p, 1] = kt.output(tdy, tdy.Ur, tdy.Ui, anry, aniy, p, zfry, zfiy, ury, uiy)
-                    acc_z = kt.output(tdz, tdz.Ur, tdz.Ui, anrz, aniz, p, zfrz, zfiz, urz, uiz)
-                    o_ur[ns, p, 2] = acc_z - rres[p] * Fn[3 * p + 2]
+                    o_ur[ns, p, 1] = ury_s[p]
+                    o_ur[ns, p, 2] = urz_s[p] - rres[p] * Fn[3 * p + 2]
             ns += 1
     return 0, n_steps

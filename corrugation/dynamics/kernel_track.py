@@ -250,6 +250,33 @@ def output(d, Sr, Si, anr, ani, p, zfr, zfi, ur, ui):
 
 
 @njit(**FAST)
+def outputs(d, Sr, Si, anr, ani, zfr, zfi, ur, ui, out):
+    """``output`` of every contact at once (out (2W,)): z = z_f + hφ2 u formed once per mode,
+    and on a symmetric track each wheelset's two contacts from one coefficient row."""
+    P2r, P2i, R, sym = d[4], d[5], d[15], d[16] == 1
+    n = len(zfr)
+    for p in range(len(out)):
+        out[p] = 0.0
+    for w in range(len(out) // 2):
+        p, q = 2 * w, 2 * w + 1
+        s_p = 0.0
+        s_q = 0.0
+        for k in range(n):
+            zr = zfr[k] + P2r[k] * ur[k] - P2i[k] * ui[k]
+            zi = zfi[k] + P2r[k] * ui[k] + P2i[k] * ur[k]
+            wr = Sr[k] * zr - Si[k] * zi  # σ z: the coefficient of Re(a · σ z)
+            wi = Sr[k] * zi + Si[k] * zr
+            v = anr[p, k] * wr - ani[p, k] * wi
+            s_p += v
+            if sym:
+                s_q += R[k] * v
+            else:
+                s_q += anr[q, k] * wr - ani[q, k] * wi
+        out[p] = s_p
+        out[q] = s_q
+
+
+@njit(**FAST)
 def coefficients(d, rl, e, xi, anr, ani, p):
     """a at (rail rl, element e, ξ) into row p of (anr, ani)."""
     Ar, Ai = d[12], d[13]

@@ -76,6 +76,16 @@ def _re_dot(C, Z):
 
 
 @njit(**FAST)
+def _wheelset_input(Bt, F, w, uw):
+    """uw[w] = Σ_j Bt[w, :, j] F[6w + j]: the modal input of wheelset w's six contact forces."""
+    for k in range(Bt.shape[1]):
+        u = 0.0 + 0.0j
+        for j in range(6):
+            u += Bt[w, k, j] * F[6 * w + j]
+        uw[w, k] = u
+
+
+@njit(**FAST)
 def run_multi(n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, roughness, frames, state, samples):
     """Advance ``n_steps`` of h [s] at V [m/s] from t0 [s]; leading contacts at x0 + V t, wheelset w
     at x0 + V t − offset[w]. Arguments as the named tuples above (``roughness``:
@@ -177,11 +187,7 @@ def _run(
     # the outputs' real and imaginary parts apart, so that the output sums vectorise
     uw = np.empty((W, m), dtype=np.complex128)
     for w in range(W):
-        for k in range(m):
-            u = 0.0 + 0.0j
-            for j in range(6):
-                u += Bt[w, k, j] * F[6 * w + j]
-            uw[w, k] = u
+        _wheelset_input(Bt, F, w, uw)
     CwR = np.empty((W, i_j, m))
     CwI = np.empty((W, i_j, m))
     for w in range(W):
@@ -347,12 +353,9 @@ def _run(
                 return 3, step
         # ---- accept: wheelsets, track, forces, filter states
         for w in range(W):
+            _wheelset_input(Bt, Fn, w, uw)
             for k in range(m):
-                u = 0.0 + 0.0j
-                for j in range(6):
-                    u += Bt[w, k, j] * Fn[6 * w + j]
-                uw[w, k] = u
-                Z[w, k] = Zf[w, k] + P2[w, k] * u
+                Z[w, k] = Zf[w, k] + P2[w, k] * uw[w, k]
         for p in range(nc):
             f_new_z[p] = Fn[3 * p + 2]
             f_new_y[p] = Fn[3 * p + 1]

@@ -22,7 +22,8 @@ accepting a step is one pass: z_f,n+1 = e^{λh} z_f,n + (e^{λh} hφ2 + h(φ1 �
   comp_pq = −Re Σ_k σ_k hφ2_k a_p,k a_q,k (symmetric). Both contacts of a wheelset lie in the same
   element, so comp_pq is a polynomial of degree 6 in ξ per element, tabulated once per step size
   (``compliance_table``): no work per mode and step;
-* ``input_sum`` — accepting the step with the solved forces: u = −Σ a_p F_p.
+* ``input_sum`` — accepting the step with the solved forces: u = −Σ a_p F_p;
+* ``outputs`` — the rail outputs of the accepted state under every contact (sampled steps).
 """
 
 from __future__ import annotations
@@ -230,29 +231,11 @@ def state(d, zfr, zfi, ur, ui, zr, zi):
 
 
 @njit(**FAST)
-def output(d, Sr, Si, anr, ani, p, zfr, zfi, ur, ui):
-    """Re Σ_k σ_k a_k z_k at contact p, z = z_f + hφ2 u (a from the last sweep): a rail output of
-    the state after the accepted step."""
-    P2r, P2i, R = d[4], d[5], d[15]
-    row = p
-    mirrored = d[16] == 1 and p % 2 == 1  # rail 1 on a symmetric track: R · rail 0
-    if mirrored:
-        row = p - 1
-    acc = 0.0
-    for k in range(len(zfr)):
-        zr = zfr[k] + P2r[k] * ur[k] - P2i[k] * ui[k]
-        zi = zfi[k] + P2r[k] * ui[k] + P2i[k] * ur[k]
-        gr = Sr[k] * anr[row, k] - Si[k] * ani[row, k]
-        gi = Sr[k] * ani[row, k] + Si[k] * anr[row, k]
-        v = gr * zr - gi * zi
-        acc += R[k] * v if mirrored else v
-    return acc
-
-
-@njit(**FAST)
 def outputs(d, Sr, Si, anr, ani, zfr, zfi, ur, ui, out):
-    """``output`` of every contact at once (out (2W,)): z = z_f + hφ2 u formed once per mode,
-    and on a symmetric track each wheelset's two contacts from one coefficient row."""
+    """out (2W,) = Re Σ_k σ_k a_k z_k at every contact, z = z_f + hφ2 u (a from the last sweep):
+    the rail outputs of the state after the accepted step (σ = ``Sr``, ``Si``: which output).
+    z is formed once per mode; on a symmetric track each wheelset's two contacts come from one
+    coefficient row."""
     P2r, P2i, R, sym = d[4], d[5], d[15], d[16] == 1
     n = len(zfr)
     for p in range(len(out)):

@@ -72,8 +72,9 @@ def _sweep(td, n, es, xis, f):
     proj = np.empty(len(f))
     kt.sweep(td, zfr, zfi, ur, ui, es, xis, f, anr, ani, wr, wi, proj)
     kt.input_sum(td, anr, ani, f, ur, ui)
-    outs = [kt.output(td, td.Ur, td.Ui, anr, ani, p, zfr, zfi, ur, ui) for p in range(len(f))]
-    return proj, zfr, ur, np.array(outs)
+    outs = np.empty(len(f))
+    kt.outputs(td, td.Ur, td.Ui, anr, ani, zfr, zfi, ur, ui, outs)
+    return proj, zfr, ur, outs
 
 
 def test_symmetric_path_equals_general_path(part):

@@ -12,7 +12,7 @@ inputs/outputs at the contacts), ``compliance`` (step compliance of each wheelse
 contacts) and ``input_sum`` (the accepted step). At A (p = 0) the point receptance from
 the kernel's affine form (own compliance, minus the own-force static correction ``res_z``
 vertically); at B (p = 2, the left contact of wheelset 1) the transfer from the stepped state
-(``output``), no correction (the kernel corrects the own force only). Vertical outputs are displacement (γ_u), lateral are velocity (γ_v, what the creepage
+(``outputs``), no correction (the kernel corrects the own force only). Vertical outputs are displacement (γ_u), lateral are velocity (γ_v, what the creepage
 sees), compared with iω·α. Amplitude and phase: DFT over a whole number of periods after the
 transient. Standard ballasted track, 40 bays, the config's 3 kHz cut-off, h = 1e-5 s.
 
@@ -113,7 +113,7 @@ def _step(d, output, es, xis, f_hz, res_own):
     outputs with every force at its linear prediction 2F_n − F_{n−1}), ``compliance`` (the implicit
     part corrects the own wheelset's: y_A = proj_A + Σ_j comp_Aj (F − F_pred) − res·F_A) and
     ``input_sum`` (the accepted step); at B, a contact of the other wheelset, the response is the
-    stepped state's (what the kernel carries into the next step and samples: ``output``). Returns
+    stepped state's (what the kernel carries into the next step and samples: ``outputs``). Returns
     the complex response (A, B) per unit P and the change between the last two windows."""
     td = kt.track_dir(d, H_S, output)
     zfr, zfi, anr, ani, wr, wi, ur, ui = kt.empty_work(N_CONTACTS, d.n_states)
@@ -124,6 +124,7 @@ def _step(d, output, es, xis, f_hz, res_own):
     f_new, f_pred = np.zeros(N_CONTACTS), np.zeros(N_CONTACTS)
     y = np.empty((n_steps, 2))
     own = 2 * (P_A // 2)
+    outs = np.empty(N_CONTACTS)
     for k in range(n_steps):
         f_new[P_A] = F[k + 1]
         f_pred[P_A] = 2 * F[k] - F[k - 1] if k > 0 else F[k]
@@ -131,11 +132,12 @@ def _step(d, output, es, xis, f_hz, res_own):
         kt.compliance(td, es, xis, comp)
         y_a = proj[P_A] + sum(comp[P_A, j] * (f_new[own + j] - f_pred[own + j]) for j in range(2))
         kt.input_sum(td, anr, ani, f_new, ur, ui)
-        y_b = kt.output(td, td.Sr, td.Si, anr, ani, P_B, zfr, zfi, ur, ui)
+        kt.outputs(td, td.Sr, td.Si, anr, ani, zfr, zfi, ur, ui, outs)
+        y_b = outs[P_B]
         y[k] = y_a - res_own * F[k + 1], y_b
     # the implicit output of the own contact is the updated state's: a mismatch would mean the step
     # compliance is wrong
-    state = kt.output(td, td.Sr, td.Si, anr, ani, P_A, zfr, zfi, ur, ui) - res_own * F[-1]
+    state = outs[P_A] - res_own * F[-1]
     assert state == pytest.approx(y[-1, 0], rel=1e-9, abs=1e-22)
 
     def dft(lo):

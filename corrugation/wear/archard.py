@@ -8,6 +8,7 @@ k switches by regime (Jendel 2002 map; :class:`~.params.ArchardWearMap`).
 from __future__ import annotations
 
 import numpy as np
+from numba import njit
 
 from .base import WearLaw, register
 from .params import ArchardWearMap
@@ -29,3 +30,38 @@ class Archard(WearLaw):
 
     def _rate(self, p, t, s, v):
         return self.coefficient(p, s * v) * p * s / self.params.hardness_pa
+
+    def rate(self, pressure_pa, traction_pa, slip, speed_m_s=1.0):
+        """:meth:`WearLaw.rate` in one compiled pass when the speed is one number and pressure and
+        slip have one shape (the local wear's (steps, cells) arrays): the same operations in the
+        same order, so the same numbers, without a dozen temporary arrays."""
+        p = np.asarray(pressure_pa, dtype=float)
+        s = np.asarray(slip, dtype=float)
+        v = np.asarray(speed_m_s, dtype=float)
+        if v.ndim != 0 or p.shape != s.shape or p.ndim == 0:
+            return super().rate(pressure_pa, traction_pa, slip, speed_m_s)
+        m = self.params
+        v1, v2 = m.velocity_limits_m_s
+        out = np.empty(p.shape)
+        _rate_kernel(
+            np.ascontiguousarray(p).ravel(), np.ascontiguousarray(s).ravel(), float(v), float(v1), float(v2),
+            m.k_mild, m.k_severe, m.k_oxidative, m.k_seizure, m.pressure_limit_ratio * m.hardness_pa, m.hardness_pa,
+            out.ravel(),
+        )  # fmt: skip
+        return out
+
+
+@njit(cache=True, nogil=True)
+def _rate_kernel(p, s, v, v1, v2, k_mild, k_severe, k_ox, k_seizure, p_lim, hardness, out):
+    """``Archard.rate`` element by element: max(p, 0), |s|, the map's k, max(k p s / H, 0)."""
+    for i in range(p.size):
+        pi = p[i]
+        if pi < 0.0:  # np.maximum(p, 0): NaN passes through
+            pi = 0.0
+        si = abs(s[i])
+        sv = si * v
+        k = k_mild if sv < v1 else (k_severe if sv < v2 else k_ox)
+        if pi >= p_lim:
+            k = k_seizure
+        r = k * pi * si / hardness
+        out[i] = 0.0 if r < 0.0 else r

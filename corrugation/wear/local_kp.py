@@ -79,8 +79,10 @@ def store_step(k, p, work, p_out, t_out, s_out, tx, ty):
     for i in range(nx):
         for j in range(ny):
             p_out[k, i, j] = p[i, j]
-            t_out[k, i, j] = math.hypot(work[0, i, j], work[1, i, j])
-            s_out[k, i, j] = math.hypot(work[2, i, j], work[3, i, j])
+            # tractions ≤ 1e12 Pa and slips ≤ 1: no overflow to guard against (hypot is 3× slower)
+            tx_, ty_, sx_, sy_ = work[0, i, j], work[1, i, j], work[2, i, j], work[3, i, j]
+            t_out[k, i, j] = math.sqrt(tx_ * tx_ + ty_ * ty_)
+            s_out[k, i, j] = math.sqrt(sx_ * sx_ + sy_ * sy_)
             tx[i, j] = work[0, i, j]
             ty[i, j] = work[1, i, j]
 

@@ -37,7 +37,6 @@ from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
-import scipy.linalg as sla
 
 from ..contact.model import ContactModel
 from ..errors import ModelError
@@ -45,6 +44,7 @@ from ..track.modal import TrackModalModel
 from ..wheelset.model import EulerianWheelset
 from ..wheelset.rigid import canonicalize_rigid, restrict_modes
 from . import contact_law as col
+from .discretise import conjugate_half, modes_of
 from .params import OperatingParams, PassSettings, VehicleParams
 
 #: wheelset output rows per contact: u_x, u_y, u_z, v_x, v_y, v_z
@@ -114,11 +114,6 @@ class TrackDirection:
         b = self.Vinv[:, n:]  # (n_h, n): β = b s(x)
         g = self.Vw[:n].T  # (n_h, n): γ_u = g s(x)
         return np.einsum("ki,ki->k", np.conj(b), g) / np.einsum("ki,ki->k", np.conj(b), b)
-
-    @cached_property
-    def input_coefficients_split(self) -> tuple[np.ndarray, np.ndarray]:
-        """(Re β, Im β) of the per-element cubic coefficients, contiguous (the kernel's layout)."""
-        return np.ascontiguousarray(self.beta.real), np.ascontiguousarray(self.beta.imag)
 
     def proportionality_error(self) -> float:
         """max over modes of ‖γ_u − σ β‖ / ‖γ_u‖ on the coefficient tables (round-off size)."""
@@ -263,16 +258,12 @@ def build_wheelset_part(
         C[r0 + 3 : r0 + 6, nq : nq + n] = phic[c]
     C[-2, i_s] = spin_scale  # δΩ [rad/s]
     C[-1, nq + ws.modes.index_of("yaw")] = yaw_scale  # yaw rate [rad/s]
-    lam, V = sla.eig(A)
-    cond = np.linalg.cond(V)
-    if not np.isfinite(cond) or cond > 1e10:
-        raise ModelError(
-            f"wheelset state matrix is (nearly) defective (eigenvector condition {cond:.3g}); "
-            "check the suspension stiffnesses (every rigid motion but the spin must be restrained)"
-        )
-    return WheelsetPart(
-        ws, A, B, b0, C, lam, V, np.linalg.inv(V), s, qi, spin, K_centred, n_drive=n_drive, spin_scale=spin_scale
+    lam, V, Vinv = modes_of(
+        A,
+        "wheelset state matrix",
+        "; check the suspension stiffnesses (every rigid motion but the spin must be restrained)",
     )
+    return WheelsetPart(ws, A, B, b0, C, lam, V, Vinv, s, qi, spin, K_centred, n_drive=n_drive, spin_scale=spin_scale)
 
 
 def axle_torque_nm(op: OperatingParams, wheel_radius_m: float) -> float:
@@ -320,8 +311,6 @@ def _cubic_coefficients(tm: TrackModalModel, rail: str, direction: str, modes: n
 
 def _track_direction(omega: np.ndarray, D: np.ndarray, coef: np.ndarray) -> TrackDirection:
     """Complex modes of η̈ + D η̇ + diag(ω²) η = g and their per-element input/output coefficients."""
-    from .discretise import conjugate_half
-
     n = len(omega)
     A = np.zeros((2 * n, 2 * n))
     A[:n, n:] = np.eye(n)
@@ -330,12 +319,7 @@ def _track_direction(omega: np.ndarray, D: np.ndarray, coef: np.ndarray) -> Trac
     if n == 0:
         e = np.zeros((2, coef.shape[1], 4, 0), complex)
         return TrackDirection(np.zeros(0, complex), np.zeros((0, 0), complex), np.zeros((0, 0), complex), e, e, e)
-    lam, V = sla.eig(A)
-    Vinv = np.linalg.inv(V)
-    # ‖V‖‖V⁻¹‖ (Frobenius) bounds the condition number from above at the cost of the inverse
-    cond = np.linalg.norm(V) * np.linalg.norm(Vinv)
-    if not np.isfinite(cond) or cond > 1e10:
-        raise ModelError(f"track modal damping gives (nearly) defective modes (eigenvector condition {cond:.3g})")
+    lam, V, Vinv = modes_of(A, "the track's first-order form with its modal damping")
     keep, weight = conjugate_half(lam)
     Vw = V[:, keep] * weight[None, :]
     Vi = Vinv[keep]

@@ -5,6 +5,8 @@ from __future__ import annotations
 import numpy as np
 import scipy.linalg as sla
 
+from ..errors import ModelError
+
 
 def phi_functions(z: np.ndarray):
     """(e^z, φ1, φ2) elementwise (complex), series for small |z|."""
@@ -60,3 +62,15 @@ def track_discrete(omega: np.ndarray, zeta: np.ndarray, h: float):
     M[:, 2, 3] = 1.0 / h
     X = sla.expm(M * h)
     return np.ascontiguousarray(X[:, :2, :2]), np.ascontiguousarray(X[:, :2, 2]), np.ascontiguousarray(X[:, :2, 3])
+
+
+def modes_of(A: np.ndarray, what: str, hint: str = "") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(λ, V, V⁻¹) of a first-order state matrix A, refused (ModelError naming ``what``, with
+    ``hint``) when the eigenvectors are (nearly) defective: ‖V‖‖V⁻¹‖ (Frobenius, an upper bound of
+    the condition number at the cost of the inverse every caller needs) above 1e10."""
+    lam, V = sla.eig(A)
+    Vinv = np.linalg.inv(V)
+    cond = np.linalg.norm(V) * np.linalg.norm(Vinv)
+    if not np.isfinite(cond) or cond > 1e10:
+        raise ModelError(f"{what} is (nearly) defective (eigenvector condition {cond:.3g}){hint}")
+    return lam, V, Vinv

@@ -85,13 +85,11 @@ def track_dir(d, h: float, output: str) -> TrackDir:
     su = d.output_ratio
     s = su if output == "u" else d.lam * su
     R, err = rail_symmetry(d.beta)
-    beta = d.beta
-    Ar, Ai = d.input_coefficients_split
     sym = err <= SYMMETRY_TOL
-    if sym:  # every use of rail 1 then sees exactly R · rail 0, the sweep's own rule
-        beta = np.stack([d.beta[0], R * d.beta[0]])
-        Ar, Ai = np.ascontiguousarray(beta.real), np.ascontiguousarray(beta.imag)
+    # on a symmetric track every use of rail 1 sees exactly R · rail 0, the sweep's own rule
+    beta = np.stack([d.beta[0], R * d.beta[0]]) if sym else d.beta
     c = np.ascontiguousarray
+    Ar, Ai = c(beta.real), c(beta.imag)
     parts = []
     for a in (e, e * p2 + p12, p2, s, s * p2, su):
         parts += [c(np.real(a)), c(np.imag(a))]
@@ -190,22 +188,17 @@ def input_sum(d, anr, ani, f, ur, ui):
     """u = −Σ_p a_p F_p (n_h,): the modal input of the forces f (2W,) [N]; accepting a step."""
     R, sym = d[15], d[16] == 1
     n = len(ur)
+    for k in range(n):
+        ur[k] = 0.0
+        ui[k] = 0.0
     for w in range(len(f) // 2):
         p, q = 2 * w, 2 * w + 1
         fp, fq = f[p], f[q]
         if sym:
             for k in range(n):
                 g = fp + R[k] * fq
-                if w == 0:
-                    ur[k] = -anr[p, k] * g
-                    ui[k] = -ani[p, k] * g
-                else:
-                    ur[k] -= anr[p, k] * g
-                    ui[k] -= ani[p, k] * g
-        elif w == 0:
-            for k in range(n):
-                ur[k] = -(anr[p, k] * fp + anr[q, k] * fq)
-                ui[k] = -(ani[p, k] * fp + ani[q, k] * fq)
+                ur[k] -= anr[p, k] * g
+                ui[k] -= ani[p, k] * g
         else:
             for k in range(n):
                 ur[k] -= anr[p, k] * fp + anr[q, k] * fq

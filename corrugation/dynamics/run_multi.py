@@ -82,17 +82,17 @@ def joint_steady(vsys: VehicleSystem, x0: float, roughness: RoughnessProfile, to
     )
 
 
-_PROPAGATORS: dict[int, dict] = {}
+_MEMO: dict[int, dict] = {}
 
 
 def _memo(obj, key, make):
     """``make()`` memoised per (object, key); the entry goes with the object. The parts of a
     system (wheelset, track directions) outlive the per-pass vehicle system that wraps them, so
     a growth study discretises them once, not once per pass."""
-    cache = _PROPAGATORS.get(id(obj))
+    cache = _MEMO.get(id(obj))
     if cache is None:
-        cache = _PROPAGATORS[id(obj)] = {}
-        weakref.finalize(obj, _PROPAGATORS.pop, id(obj), None)
+        cache = _MEMO[id(obj)] = {}
+        weakref.finalize(obj, _MEMO.pop, id(obj), None)
     if key not in cache:
         cache[key] = make()
     return cache[key]

@@ -20,10 +20,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
-import scipy.linalg as sla
 
 from ..errors import ModelError
 from .assembly import CoupledSystem, WheelsetPart
+from .discretise import modes_of
 
 #: journal outputs per wheelset: u of journals 0, 1 (3 each), then their velocities
 N_JOURNAL = 12
@@ -155,14 +155,10 @@ def build_frame_part(
     A[:6, 6:] = np.eye(6)
     A[6:, :6] = -np.linalg.solve(M, K)
     A[6:, 6:] = -np.linalg.solve(M, Cd)
-    lam, V = sla.eig(A)
-    cond = np.linalg.cond(V)
-    if not np.isfinite(cond) or cond > 1e10:
-        raise ModelError(
-            f"bogie frame state matrix is (nearly) defective (eigenvector condition {cond:.3g}); every frame "
-            "motion must be restrained by the primary or secondary suspension"
-        )
-    return FramePart(A, B, C, lam, V, np.linalg.inv(V), tuple(wheelsets))
+    lam, V, Vinv = modes_of(
+        A, "bogie frame state matrix", "; every frame motion must be restrained by the primary or secondary suspension"
+    )
+    return FramePart(A, B, C, lam, V, Vinv, tuple(wheelsets))
 
 
 def build_vehicle_system(

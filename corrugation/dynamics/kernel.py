@@ -45,9 +45,13 @@ def _pos_pow(x, p):
     return x**p
 
 
-_LAW = laws_for(
-    {"pos_pow": _pos_pow, "norm2": scalar.norm2, "select": scalar.select}, wrap=njit(inline="always", **FAST)
-)
+def _norm2(a, b):
+    """√(a² + b²): the forces here are bounded (|f| < 1e12 N), so hypot's overflow guard, a
+    library call, is not needed."""
+    return math.sqrt(a * a + b * b)
+
+
+_LAW = laws_for({"pos_pow": _pos_pow, "norm2": _norm2, "select": scalar.select}, wrap=njit(inline="always", **FAST))
 _quantities = _LAW.contact_quantities
 _forces = _LAW.contact_forces
 _lag_time = _LAW.contact_lag_time
@@ -90,9 +94,23 @@ def _interp_uniform(x0, dx, values, x):
 
 
 @njit(**FAST)
+def _invert(J, piv, col, x, Jinv):
+    """Jinv = J⁻¹ of a small dense J (J is overwritten by its LU factors; piv, col, x work of
+    length n): formed once per chord Jacobian, so that every Newton iteration is one
+    matrix–vector product instead of a pivoted triangular solve."""
+    n = J.shape[0]
+    _lu_factor(J, piv)
+    for j in range(n):
+        for i in range(n):
+            col[i] = 1.0 if i == j else 0.0
+        _lu_solve(J, piv, col, x)
+        for i in range(n):
+            Jinv[i, j] = x[i]
+
+
+@njit(**FAST)
 def _lu_factor(J, piv):
-    """In-place LU factorisation with partial pivoting of a small dense J (row swaps to ``piv``):
-    factorised once per chord Jacobian, solved at every Newton iteration (``_lu_solve``)."""
+    """In-place LU factorisation with partial pivoting of a small dense J (row swaps to ``piv``)."""
     n = J.shape[0]
     for k in range(n):
         p = k

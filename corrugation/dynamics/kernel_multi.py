@@ -38,7 +38,7 @@ from numba import njit
 
 from . import kernel_track as kt
 from .contact_law import ETA0C, N_FILTERED, N_POLES, PHI0, TRANSIENT, XI0
-from .kernel import FAST, _contact_law, _element, _interp_uniform, _lu_factor, _lu_solve, _quantities
+from .kernel import FAST, _contact_law, _element, _interp_uniform, _invert, _quantities
 
 #: Stacked wheelset propagators, W wheelsets padded to m states: E, P1, P2 (W, m), Bt (W, m, 12),
 #: b0t (W, m), Cw (W, n_out, m), Sw (W, n_out, 6) output compliance of the contact forces,
@@ -65,6 +65,8 @@ MultiSamples = namedtuple("MultiSamples", "t x F aux creep uw ur rough Z w fj")
 
 OUT_W = 6
 N_JOURNAL = 12  # journal outputs per wheelset: u (2 × 3), v (2 × 3)
+#: wheelset output rows a step needs: u_z, v_x, v_y of each contact and the yaw rate
+STEP_ROWS = (2, 3, 4, OUT_W + 2, OUT_W + 3, OUT_W + 4, 13)
 
 
 @njit(**FAST)
@@ -93,10 +95,11 @@ def run_multi(n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, ro
     Zz, Zy = state[1], state[2]
     tdz, tdy = track[0], track[1]
     nc = 2 * wheelsets[0].shape[0]
-    wz = kt.empty_work(nc, len(Zz))
-    wy = kt.empty_work(nc, len(Zy))
-    zz = (np.empty(len(Zz)), np.empty(len(Zz)))
-    zy = (np.empty(len(Zy)), np.empty(len(Zy)))
+    nz, ny = len(tdz[0]), len(tdy[0])  # the padded mode counts (``kernel_track.track_dir``)
+    wz = kt.empty_work(nc, nz)
+    wy = kt.empty_work(nc, ny)
+    zz = (np.zeros(nz), np.zeros(nz))
+    zy = (np.zeros(ny), np.zeros(ny))
     for k in range(len(Zz)):
         zz[0][k] = Zz[k].real
         zz[1][k] = Zz[k].imag
@@ -107,7 +110,16 @@ def run_multi(n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, ro
         n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, roughness, frames, state, zz, zy, wz, wy,
         samples,
     )  # fmt: skip
-    # the carried (z_f, u) back to the modal state
+    # the carried (z_f, u) back to the modal state, u of the last accepted forces (the coefficients
+    # are those of the last sweep: consistent with F unless the run stopped inside a step)
+    F = state[3]
+    fz = np.empty(nc)
+    fy = np.empty(nc)
+    for p in range(nc):
+        fz[p] = F[3 * p + 2]
+        fy[p] = F[3 * p + 1]
+    kt.input_sum(tdz, wz[2], wz[3], fz, wz[6], wz[7])
+    kt.input_sum(tdy, wy[2], wy[3], fy, wy[6], wy[7])
     kt.state(tdz, wz[0], wz[1], wz[6], wz[7], zz[0], zz[1])
     kt.state(tdy, wy[0], wy[1], wy[6], wy[7], zy[0], zy[1])
     for k in range(len(Zz)):
@@ -156,8 +168,6 @@ def _run(
     f_pred_z = np.empty(nc)
     f_pred_y = np.empty(nc)
     Fp = np.empty(nf)
-    f_new_z = np.empty(nc)
-    f_new_y = np.empty(nc)
     es = np.empty(W, dtype=np.int64)
     xis = np.empty(W)
     rz = np.empty(nc)
@@ -173,8 +183,10 @@ def _run(
     auxt = np.empty(nf)
     res = np.empty(6)
     dxv = np.empty(6)
-    Jf = np.empty((W, 6, 6))  # the chord Jacobian per wheelset, LU-factorised
-    piv = np.zeros((W, 6), dtype=np.int64)
+    Jf = np.empty((6, 6))  # the chord Jacobian of one wheelset (overwritten by its LU)
+    Ji = np.empty((W, 6, 6))  # its inverse per wheelset
+    piv = np.zeros(6, dtype=np.int64)
+    col = np.empty(6)
     xf_new = np.empty_like(xf)
     xf_tmp = np.empty_like(xf)
     fj_pred = np.empty(6)
@@ -237,7 +249,7 @@ def _run(
                 Zf[w, k] = zf
                 ZfR[k] = zf.real
                 ZfI[k] = zf.imag
-            for r in range(i_j):
+            for r in STEP_ROWS:  # the outputs the contact quantities read (sampling takes all)
                 cr = CwR[w, r]
                 ci = CwI[w, r]
                 acc = 0.0
@@ -254,8 +266,8 @@ def _run(
         for p in range(nc):
             f_pred_z[p] = Fp[3 * p + 2]
             f_pred_y[p] = Fp[3 * p + 1]
-        kt.sweep(tdz, zfrz, zfiz, urz, uiz, es, xis, f_pred_z, anrz, aniz, wrz, wiz, projz)
-        kt.sweep(tdy, zfry, zfiy, ury, uiy, es, xis, f_pred_y, anry, aniy, wry, wiy, projy)
+        kt.sweep(tdz, zfrz, zfiz, urz, uiz, es, xis, f_old_z, f_pred_z, anrz, aniz, wrz, wiz, projz)
+        kt.sweep(tdy, zfry, zfiy, ury, uiy, es, xis, f_old_y, f_pred_y, anry, aniy, wry, wiy, projy)
         kt.compliance(tdz, es, xis, compz)
         kt.compliance(tdy, es, xis, compy)
         for w in range(W):
@@ -337,13 +349,15 @@ def _run(
                             ysave[8 * w + r] = y[8 * w + r] + Sblk[w, r, j] * dF
                         _contact_law(ysave, F, fss, consts, h, V, fit, xf, uf, Ftmp, auxt, xf_tmp, w)
                         for r in range(6):
-                            Jf[w, r, j] = (1.0 if r == j else 0.0) - (Ftmp[o6 + r] - Ft[o6 + r]) / dF
-                    _lu_factor(Jf[w], piv[w])
+                            Jf[r, j] = (1.0 if r == j else 0.0) - (Ftmp[o6 + r] - Ft[o6 + r]) / dF
+                    _invert(Jf, piv, col, dxv, Ji[w])
                 for r in range(6):
                     res[r] = Ft[o6 + r] - Fn[o6 + r]
-                _lu_solve(Jf[w], piv[w], res, dxv)
-                for j in range(6):
-                    Fn[o6 + j] += dxv[j]
+                for r in range(6):
+                    acc = 0.0
+                    for j in range(6):
+                        acc += Ji[w, r, j] * res[j]
+                    Fn[o6 + r] += acc
         if not converged:
             return 2, step
         for j in range(nf):
@@ -356,11 +370,9 @@ def _run(
             _wheelset_input(Bt, Fn, w, uw)
             for k in range(m):
                 Z[w, k] = Zf[w, k] + P2[w, k] * uw[w, k]
-        for p in range(nc):
-            f_new_z[p] = Fn[3 * p + 2]
-            f_new_y[p] = Fn[3 * p + 1]
-        kt.input_sum(tdz, anrz, aniz, f_new_z, urz, uiz)
-        kt.input_sum(tdy, anry, aniy, f_new_y, ury, uiy)
+        for p in range(nc):  # the next sweep forms the track input of these (``kernel_track``)
+            f_old_z[p] = Fn[3 * p + 2]
+            f_old_y[p] = Fn[3 * p + 1]
         for j in range(nf):
             F_prev[j] = F[j]
             F[j] = Fn[j]
@@ -401,6 +413,8 @@ def _run(
         if (step + 1) % sample_every == 0 and ns < len(o_t):
             o_t[ns] = t1
             o_x[ns] = x1
+            kt.input_sum(tdz, anrz, aniz, f_old_z, urz, uiz)
+            kt.input_sum(tdy, anry, aniy, f_old_y, ury, uiy)
             kt.outputs(tdy, tdy.Ur, tdy.Ui, anry, aniy, zfry, zfiy, ury, uiy, ury_s)
             kt.outputs(tdz, tdz.Ur, tdz.Ui, anrz, aniz, zfrz, zfiz, urz, uiz, urz_s)
             for j in range(nf):

@@ -22,7 +22,8 @@ accepting a step is one pass: z_f,n+1 = e^{λh} z_f,n + (e^{λh} hφ2 + h(φ1 �
   comp_pq = −Re Σ_k σ_k hφ2_k a_p,k a_q,k (symmetric). Both contacts of a wheelset lie in the same
   element, so comp_pq is a polynomial of degree 6 in ξ per element, tabulated once per step size
   (``compliance_table``): no work per mode and step;
-* ``input_sum`` — accepting the step with the solved forces: u = −Σ a_p F_p;
+* ``input_sum`` — u = −Σ a_p F_p of the accepted forces, for a sampled state (``outputs``) and
+  at the end of a run; during stepping ``sweep`` forms it in the pass that replaces a_p;
 * ``outputs`` — the rail outputs of the accepted state under every contact (sampled steps).
 """
 
@@ -75,9 +76,63 @@ def compliance_table(beta: np.ndarray, sp2: np.ndarray) -> np.ndarray:
     return out
 
 
+#: byte alignment of the kernel's per-mode arrays (a cache line: no vector load straddles two)
+ALIGN = 64
+_LANE = ALIGN // 8  # doubles per cache line
+
+
+def padded_modes(n: int) -> int:
+    """The mode count the kernel works with: n rounded up to whole cache lines (the extra modes
+    are zero in every table, so they add nothing to any sum)."""
+    return -(-n // _LANE) * _LANE
+
+
+def _aligned_zeros(shape) -> np.ndarray:
+    """Zeros of ``shape`` starting on an ``ALIGN``-byte boundary (NumPy itself aligns to 16)."""
+    size = int(np.prod(shape))
+    buf = np.zeros(size + _LANE)
+    off = (-buf.ctypes.data % ALIGN) // 8
+    return buf[off : off + size].reshape(shape)
+
+
+def _row_stride(n_pad: int, rows: int) -> int:
+    """Row stride [doubles] of a block of ``rows`` arrays of n_pad modes: n_pad plus whole cache
+    lines, chosen so that no two rows start at the same address modulo 4 kB (the sweep streams a
+    dozen of them at once; rows aliasing in the L1 sets or in 4 kB store-to-load checks slowed
+    the step by up to 15 %, depending on where the allocator happened to put them)."""
+    for skew in range(_LANE, 64 * _LANE, _LANE):
+        stride = n_pad + skew
+        starts = {(i * stride * 8) % 4096 // ALIGN for i in range(rows)}
+        if len(starts) == rows:
+            return stride
+    return n_pad + _LANE
+
+
+def _packed(rows: list[np.ndarray], n_pad: int) -> list[np.ndarray]:
+    """Copies of equal-length 1-D arrays as the rows of one aligned block, each padded with zeros
+    to n_pad (contiguous, ``ALIGN``-aligned views)."""
+    stride = _row_stride(n_pad, len(rows))
+    block = _aligned_zeros((len(rows), stride))
+    out = []
+    for i, a in enumerate(rows):
+        block[i, : len(a)] = a
+        out.append(block[i, :n_pad])
+    return out
+
+
+def _padded_table(a: np.ndarray, n_pad: int) -> np.ndarray:
+    """An aligned copy of ``a`` (…, n) with its last axis padded with zeros to n_pad."""
+    out = _aligned_zeros(a.shape[:-1] + (n_pad,))
+    out[..., : a.shape[-1]] = a
+    return out
+
+
 def track_dir(d, h: float, output: str) -> TrackDir:
     """Arrays of a ``TrackDirection`` ``d`` at step h [s]; ``output`` the rail output the contact
-    sees: ``u`` (displacement, vertical) or ``v`` (velocity, lateral). Sampled: displacement."""
+    sees: ``u`` (displacement, vertical) or ``v`` (velocity, lateral). Sampled: displacement.
+
+    The per-mode arrays have ``padded_modes(n)`` entries (zero beyond the n modes): the kernel's
+    modal state and work arrays are that long (``empty_work``), the first n entries the modes."""
     from .discretise import phi_functions
 
     e, p1, p2 = phi_functions(d.lam * h)
@@ -88,20 +143,23 @@ def track_dir(d, h: float, output: str) -> TrackDir:
     sym = err <= SYMMETRY_TOL
     # on a symmetric track every use of rail 1 sees exactly R · rail 0, the sweep's own rule
     beta = np.stack([d.beta[0], R * d.beta[0]]) if sym else d.beta
-    c = np.ascontiguousarray
-    Ar, Ai = c(beta.real), c(beta.imag)
+    n_pad = padded_modes(len(d.lam))
     parts = []
     for a in (e, e * p2 + p12, p2, s, s * p2, su):
-        parts += [c(np.real(a)), c(np.imag(a))]
-    return TrackDir(*parts, Ar, Ai, compliance_table(beta, s * p2), R, int(sym))
+        parts += [np.real(a), np.imag(a)]
+    parts = _packed(parts + [R], n_pad)
+    Ar, Ai = _padded_table(beta.real, n_pad), _padded_table(beta.imag, n_pad)
+    return TrackDir(*parts[:12], Ar, Ai, compliance_table(beta, s * p2), parts[12], int(sym))
 
 
 @njit(**FAST)
-def sweep(d, zfr, zfi, ur, ui, es, xis, f_pred, anr, ani, wr, wi, proj):
+def sweep(d, zfr, zfi, ur, ui, es, xis, f_old, f_pred, anr, ani, wr, wi, proj):
     """Coefficients at the new positions, free response and projections (module docstring).
-    In: z_f (zfr, zfi) of the last step, overwritten by the new one; u_n (ur, ui); element and ξ
-    per wheelset (es, xis); f_pred (2W,) [N]. Out: a (anr, ani) (2W, n_h), proj (2W,) [m or m/s];
-    wr, wi work (n_h,)."""
+    In: z_f (zfr, zfi) of the last step, overwritten by the new one; (anr, ani) the coefficients
+    a_n of the last step's positions and f_old (2W,) [N] its accepted forces, from which the input
+    u_n = −Σ a_n F_n is formed (to ur, ui) in the same pass that overwrites a with the new
+    positions' (element and ξ per wheelset: es, xis); f_pred (2W,) [N]. Out: a (anr, ani)
+    (2W, n_h), proj (2W,) [m or m/s]; wr, wi work (n_h,)."""
     Er, Ei, Qr, Qi, P2r, P2i, Sr, Si = d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7]
     Ar, Ai, R, sym = d[12], d[13], d[15], d[16] == 1
     n = len(zfr)
@@ -109,14 +167,20 @@ def sweep(d, zfr, zfi, ur, ui, es, xis, f_pred, anr, ani, wr, wi, proj):
     for k in range(n):
         wr[k] = 0.0
         wi[k] = 0.0
+        ur[k] = 0.0
+        ui[k] = 0.0
     for w in range(W):
         # both rails of a wheelset share the element: one pass evaluates both cubics
         e = es[w]
         xi = xis[w]
         p, q = 2 * w, 2 * w + 1
         fp, fq = f_pred[p], f_pred[q]
+        op, oq = f_old[p], f_old[q]
         if sym:  # rail 1 is R · rail 0: its row of (anr, ani) is not written (consumers use R)
             for k in range(n):
+                go = op + R[k] * oq
+                ur[k] -= anr[p, k] * go
+                ui[k] -= ani[p, k] * go
                 apr = Ar[0, e, 0, k] + xi * (Ar[0, e, 1, k] + xi * (Ar[0, e, 2, k] + xi * Ar[0, e, 3, k]))
                 api = Ai[0, e, 0, k] + xi * (Ai[0, e, 1, k] + xi * (Ai[0, e, 2, k] + xi * Ai[0, e, 3, k]))
                 anr[p, k] = apr
@@ -126,6 +190,8 @@ def sweep(d, zfr, zfi, ur, ui, es, xis, f_pred, anr, ani, wr, wi, proj):
                 wi[k] -= api * g
             continue
         for k in range(n):
+            ur[k] -= anr[p, k] * op + anr[q, k] * oq
+            ui[k] -= ani[p, k] * op + ani[q, k] * oq
             apr = Ar[0, e, 0, k] + xi * (Ar[0, e, 1, k] + xi * (Ar[0, e, 2, k] + xi * Ar[0, e, 3, k]))
             api = Ai[0, e, 0, k] + xi * (Ai[0, e, 1, k] + xi * (Ai[0, e, 2, k] + xi * Ai[0, e, 3, k]))
             aqr = Ar[1, e, 0, k] + xi * (Ar[1, e, 1, k] + xi * (Ar[1, e, 2, k] + xi * Ar[1, e, 3, k]))

@@ -68,9 +68,11 @@ def test_symmetric_track_modes(part):
 def _sweep(td, n, es, xis, f):
     zfr, zfi, anr, ani, wr, wi, ur, ui = kt.empty_work(len(f), n)
     rng = np.random.default_rng(3)
-    zfr[:], zfi[:], ur[:], ui[:] = rng.normal(size=(4, n)) * 1e-6
+    zfr[:], zfi[:] = rng.normal(size=(2, n)) * 1e-6
+    for p in range(len(f)):  # the last step's coefficients, a bay further on (as run_multi starts)
+        kt.coefficients(td, p % 2, es[p // 2] - 1, xis[p // 2], anr, ani, p)
     proj = np.empty(len(f))
-    kt.sweep(td, zfr, zfi, ur, ui, es, xis, f, anr, ani, wr, wi, proj)
+    kt.sweep(td, zfr, zfi, ur, ui, es, xis, 0.9 * f, f, anr, ani, wr, wi, proj)
     kt.input_sum(td, anr, ani, f, ur, ui)
     outs = np.empty(len(f))
     kt.outputs(td, td.Ur, td.Ui, anr, ani, zfr, zfi, ur, ui, outs)
@@ -83,8 +85,8 @@ def test_symmetric_path_equals_general_path(part):
     general = td._replace(sym=0)  # same symmetrised tables, the two-rail loop
     es, xis = np.array([5, 17]), np.array([0.3, 0.8])
     f = np.array([7.1e4, 6.9e4, 7.0e4, 7.2e4])
-    a = _sweep(td, len(d.lam), es, xis, f)
-    b = _sweep(general, len(d.lam), es, xis, f)
+    a = _sweep(td, len(td.Er), es, xis, f)
+    b = _sweep(general, len(td.Er), es, xis, f)
     for x, y in zip(a, b):
         np.testing.assert_allclose(x, y, rtol=1e-12, atol=1e-12 * np.max(np.abs(y)))
 

@@ -116,19 +116,20 @@ def _step(d, output, es, xis, f_hz, res_own):
     stepped state's (what the kernel carries into the next step and samples: ``outputs``). Returns
     the complex response (A, B) per unit P and the change between the last two windows."""
     td = kt.track_dir(d, H_S, output)
-    zfr, zfi, anr, ani, wr, wi, ur, ui = kt.empty_work(N_CONTACTS, d.n_states)
+    zfr, zfi, anr, ani, wr, wi, ur, ui = kt.empty_work(N_CONTACTS, len(td.Er))
     proj, comp = np.empty(N_CONTACTS), np.empty((N_CONTACTS, 2))
     n_steps = N_SETTLE + 2 * N_WINDOW
     t = H_S * np.arange(n_steps + 1)
     F = -np.sin(2 * np.pi * f_hz * t)
-    f_new, f_pred = np.zeros(N_CONTACTS), np.zeros(N_CONTACTS)
+    f_new, f_pred, f_old = np.zeros(N_CONTACTS), np.zeros(N_CONTACTS), np.zeros(N_CONTACTS)
     y = np.empty((n_steps, 2))
     own = 2 * (P_A // 2)
     outs = np.empty(N_CONTACTS)
     for k in range(n_steps):
+        f_old[:] = f_new  # the last step's accepted forces: the sweep forms their track input
         f_new[P_A] = F[k + 1]
         f_pred[P_A] = 2 * F[k] - F[k - 1] if k > 0 else F[k]
-        kt.sweep(td, zfr, zfi, ur, ui, es, xis, f_pred, anr, ani, wr, wi, proj)
+        kt.sweep(td, zfr, zfi, ur, ui, es, xis, f_old, f_pred, anr, ani, wr, wi, proj)
         kt.compliance(td, es, xis, comp)
         y_a = proj[P_A] + sum(comp[P_A, j] * (f_new[own + j] - f_pred[own + j]) for j in range(2))
         kt.input_sum(td, anr, ani, f_new, ur, ui)

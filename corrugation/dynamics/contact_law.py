@@ -56,7 +56,7 @@ import numpy as np
 
 from ..contact import transient_exact_fit
 from ..contact.laws import scalar
-from ..contact.laws.scalar import lag_time, linear_she_scalar, normal_force, select
+from ..contact.laws.scalar import lag_time, linear_she_scalar, normal_force, pos_pow, select
 
 HERTZ_C = 0
 GAB_UNIT = 1
@@ -151,7 +151,13 @@ def contact_lag_time(k, normal_force_n):
 def filter_time(k, normal_force_n, tau_dimensionless, speed):
     """Relaxation time τ_i a/V [s] of one pole of the input filter (``TRANSIENT``), a the semi-axis
     at the normal force [N] (0 without contact); ``tau_dimensionless`` τ_i [-], speed V [m/s]."""
-    return lag_time(normal_force_n, tau_dimensionless * k[A_UNIT] / speed)
+    return filter_time_of_root(k, pos_pow(normal_force_n, 1.0 / 3.0), tau_dimensionless, speed)
+
+
+def filter_time_of_root(k, cube_root_n, tau_dimensionless, speed):
+    """:func:`filter_time` from ∛N (0 without contact): a ∝ N^⅓, τ_i a/V = (τ_i a_unit/V) ∛N. The
+    kernel forms ∛N once for all poles of a contact."""
+    return tau_dimensionless * k[A_UNIT] / speed * cube_root_n
 
 
 def filter_output(u, x0, x1, x2, c0, c1, c2):
@@ -159,7 +165,15 @@ def filter_output(u, x0, x1, x2, c0, c1, c2):
     return (1.0 - c0 - c1 - c2) * u + c0 * x0 + c1 * x1 + c2 * x2
 
 
-_OWN = ("contact_quantities", "contact_forces_at", "contact_forces", "contact_lag_time", "filter_time", "filter_output")
+_OWN = (
+    "contact_quantities",
+    "contact_forces_at",
+    "contact_forces",
+    "contact_lag_time",
+    "filter_time_of_root",
+    "filter_time",
+    "filter_output",
+)
 
 
 def laws_for(primitives: dict, wrap=None) -> types.SimpleNamespace:
@@ -170,6 +184,7 @@ def laws_for(primitives: dict, wrap=None) -> types.SimpleNamespace:
     ns = {k: v for k, v in globals().items() if isinstance(v, int) and k.isupper()}
     ns.update(normal_force=base.normal_force, linear_she_scalar=base.linear_she_scalar, lag_time=base.lag_time)
     ns["select"] = wrap(primitives["select"])
+    ns["pos_pow"] = wrap(primitives["pos_pow"])
     out = dict(vars(base))
     for name in _OWN:
         f = globals()[name]

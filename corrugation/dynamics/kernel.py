@@ -26,7 +26,7 @@ import numpy as np
 from numba import njit
 
 from ..contact.laws import scalar
-from .contact_law import FIT_OF_INPUT, HERTZ_C, N_POLES, TRANSIENT, laws_for
+from .contact_law import FIT_CREEPAGE, FIT_LOAD, FIT_OF_INPUT, HERTZ_C, N_POLES, TRANSIENT, laws_for
 
 #: fast-math without 'nnan'/'ninf': the non-finite checks must survive optimisation; 'reassoc'
 #: lets the reductions over modes vectorise
@@ -52,12 +52,13 @@ def _norm2(a, b):
 
 
 _LAW = laws_for({"pos_pow": _pos_pow, "norm2": _norm2, "select": scalar.select}, wrap=njit(inline="always", **FAST))
+_root = njit(inline="always", **FAST)(_pos_pow)
 _quantities = _LAW.contact_quantities
 _forces = _LAW.contact_forces
 _lag_time = _LAW.contact_lag_time
 _forces_at = _LAW.contact_forces_at
 _normal_force = _LAW.normal_force
-_filter_time = _LAW.filter_time
+_filter_time_of_root = _LAW.filter_time_of_root
 _filter_output = _LAW.filter_output
 
 #: Roughness on the uniform grid s0 + i·ds [m]: values (2, n) [m].
@@ -146,20 +147,40 @@ def _lu_solve(LU, piv, b, x):
         x[i] = acc / LU[i, i]
 
 
-@njit(**FAST)
-def _filter_step(k, N, u1, u0, x_old, x_new, fit_row, h, V):
-    """One step of the input filter of one law input (``TRANSIENT``): each pole state follows
-    ẋ = (u − x)/τ_i, u linear from ``u0`` to ``u1`` over the step (exact for that), τ_i = τ_i a/V at
-    the new normal force N (0 without contact: x = u); new states to ``x_new``; returns u_f."""
+@njit(inline="always", **FAST)
+def _pole_weights(tau, h):
+    """Exact first-order-hold weights of one input-filter pole ẋ = (u − x)/τ over a step h with u
+    linear from u0 to u1: x1 = e x0 + (1 − e) u0 + (1 − (1 − e)/r)(u1 − u0), r = h/τ, e = e^{−r};
+    τ ≤ 0 (no contact): x1 = u1, weights (0, 1, 1)."""
+    if tau > 0.0:
+        r = h / tau
+        e = math.exp(-r)
+        return e, 1.0 - e, 1.0 - (1.0 - e) / r
+    return 0.0, 1.0, 1.0
+
+
+@njit(inline="always", **FAST)
+def _filter_weights(k, cube, fit, f, h, V):
+    """The weights of fit f's three poles (``TRANSIENT``) at the new normal force N, ``cube`` = ∛N:
+    τ_i a/V (``filter_time_of_root``). Formed once per fit and evaluation: the creepages ξ, η, φ
+    share theirs (one exponential per pole, not three, and one root for all)."""
+    e0, a0, b0 = _pole_weights(_filter_time_of_root(k, cube, fit[f, 0, 0], V), h)
+    e1, a1, b1 = _pole_weights(_filter_time_of_root(k, cube, fit[f, 0, 1], V), h)
+    e2, a2, b2 = _pole_weights(_filter_time_of_root(k, cube, fit[f, 0, 2], V), h)
+    return (e0, e1, e2), (a0, a1, a2), (b0, b1, b2)
+
+
+@njit(inline="always", **FAST)
+def _filter_step(u1, u0, xf, out_xf, p, j, wts, fit, f):
+    """One step of input j of contact p's filter (``TRANSIENT``) with the weights ``wts`` of its
+    fit f (``_filter_weights``); new pole states to out_xf[p, j]; returns u_f. Whole arrays and
+    indices: no views in the Newton loop."""
+    we, wa, wb = wts
     for i in range(N_POLES):
-        tau = _filter_time(k, N, fit_row[0, i], V)
-        if tau > 0.0:
-            r = h / tau
-            e = math.exp(-r)
-            x_new[i] = e * x_old[i] + (1.0 - e) * u0 + (1.0 - (1.0 - e) / r) * (u1 - u0)
-        else:
-            x_new[i] = u1
-    return _filter_output(u1, x_new[0], x_new[1], x_new[2], fit_row[1, 0], fit_row[1, 1], fit_row[1, 2])
+        out_xf[p, j, i] = we[i] * xf[p, j, i] + wa[i] * u0 + wb[i] * (u1 - u0)
+    return _filter_output(
+        u1, out_xf[p, j, 0], out_xf[p, j, 1], out_xf[p, j, 2], fit[f, 1, 0], fit[f, 1, 1], fit[f, 1, 2]
+    )
 
 
 @njit(**FAST)
@@ -178,10 +199,15 @@ def _contact_law(y, F_prev, fss_prev, consts, h, V, fit, xf, uf, out_F, out_aux,
         k = consts[p]
         if k[TRANSIENT] > 0.5:
             N = _normal_force(y[4 * p], k[HERTZ_C])
-            nf = _filter_step(k, N, N, uf[p, 0], xf[p, 0], out_xf[p, 0], fit[FIT_OF_INPUT[0]], h, V)
-            xif = _filter_step(k, N, y[4 * p + 1], uf[p, 1], xf[p, 1], out_xf[p, 1], fit[FIT_OF_INPUT[1]], h, V)
-            etaf = _filter_step(k, N, y[4 * p + 2], uf[p, 2], xf[p, 2], out_xf[p, 2], fit[FIT_OF_INPUT[2]], h, V)
-            phif = _filter_step(k, N, y[4 * p + 3], uf[p, 3], xf[p, 3], out_xf[p, 3], fit[FIT_OF_INPUT[3]], h, V)
+            cube = _root(N, 1.0 / 3.0)
+            w_load = _filter_weights(k, cube, fit, FIT_LOAD, h, V)
+            w_creep = _filter_weights(k, cube, fit, FIT_CREEPAGE, h, V)
+            u = (N, y[4 * p + 1], y[4 * p + 2], y[4 * p + 3])
+            f0, f1, f2, f3 = FIT_OF_INPUT
+            nf = _filter_step(u[0], uf[p, 0], xf, out_xf, p, 0, w_load if f0 == FIT_LOAD else w_creep, fit, f0)
+            xif = _filter_step(u[1], uf[p, 1], xf, out_xf, p, 1, w_load if f1 == FIT_LOAD else w_creep, fit, f1)
+            etaf = _filter_step(u[2], uf[p, 2], xf, out_xf, p, 2, w_load if f2 == FIT_LOAD else w_creep, fit, f2)
+            phif = _filter_step(u[3], uf[p, 3], xf, out_xf, p, 3, w_load if f3 == FIT_LOAD else w_creep, fit, f3)
             fx, fy, mz = _forces_at(k, N, nf, xif, etaf, phif)
             gx, gy = fx, fy
         else:

@@ -6,7 +6,9 @@
 ``archard``     Archard with a Jendel-type wear map (regimes by p and v_slip)
 ``tgamma``      frictional-work (T-gamma) law, Lewis & Dwyer-Joyce coefficients
 ``assembly``    depth per wheel passage from FASTSIM's distribution or a patch
+``cell``        compiled per-cell forms of the laws (evaluated inside the patch kernel)
 ``local``       wear on rail material points from the transient patch (moving grid)
+``local_hertz`` its compiled Hertz moving-grid steps, the law and deposit inside the loop
 ``local_kp``    its Kik–Piotrowski normal contact (``pass.local_normal: nonhertz_fast``)
 ``local_exact`` its exact transient contact (``pass.local_normal: exact``)
 =============== ============================================================

@@ -11,6 +11,7 @@ import numpy as np
 from numba import njit
 
 from .base import WearLaw, register
+from .cell import ARCHARD, archard_cell
 from .params import ArchardWearMap
 
 
@@ -18,6 +19,21 @@ from .params import ArchardWearMap
 class Archard(WearLaw):
     def __init__(self, params: ArchardWearMap | None = None):
         self.params = params or ArchardWearMap()
+        m = self.params
+        v1, v2 = m.velocity_limits_m_s
+        self._prm = np.array(
+            [
+                v1,
+                v2,
+                m.k_mild,
+                m.k_severe,
+                m.k_oxidative,
+                m.k_seizure,
+                m.pressure_limit_ratio * m.hardness_pa,
+                m.hardness_pa,
+            ],
+            dtype=float,
+        )
 
     def coefficient(self, pressure_pa, slip_velocity_m_s):
         """Dimensionless wear coefficient k of the map's regime."""
@@ -40,28 +56,17 @@ class Archard(WearLaw):
         v = np.asarray(speed_m_s, dtype=float)
         if v.ndim != 0 or p.shape != s.shape or p.ndim == 0:
             return super().rate(pressure_pa, traction_pa, slip, speed_m_s)
-        m = self.params
-        v1, v2 = m.velocity_limits_m_s
         out = np.empty(p.shape)
-        _rate_kernel(
-            np.ascontiguousarray(p).ravel(), np.ascontiguousarray(s).ravel(), float(v), float(v1), float(v2),
-            m.k_mild, m.k_severe, m.k_oxidative, m.k_seizure, m.pressure_limit_ratio * m.hardness_pa, m.hardness_pa,
-            out.ravel(),
-        )  # fmt: skip
+        _rate_kernel(np.ascontiguousarray(p).ravel(), np.ascontiguousarray(s).ravel(), float(v), self._prm, out.ravel())
         return out
+
+    def cell_law(self):
+        """(``cell.ARCHARD``, constants): the compiled per-cell form (``wear.cell``)."""
+        return ARCHARD, self._prm
 
 
 @njit(cache=True, nogil=True)
-def _rate_kernel(p, s, v, v1, v2, k_mild, k_severe, k_ox, k_seizure, p_lim, hardness, out):
-    """``Archard.rate`` element by element: max(p, 0), |s|, the map's k, max(k p s / H, 0)."""
+def _rate_kernel(p, s, v, prm, out):
+    """``Archard.rate`` element by element (``cell.archard_cell``)."""
     for i in range(p.size):
-        pi = p[i]
-        if pi < 0.0:  # np.maximum(p, 0): NaN passes through
-            pi = 0.0
-        si = abs(s[i])
-        sv = si * v
-        k = k_mild if sv < v1 else (k_severe if sv < v2 else k_ox)
-        if pi >= p_lim:
-            k = k_seizure
-        r = k * pi * si / hardness
-        out[i] = 0.0 if r < 0.0 else r
+        out[i] = archard_cell(prm, p[i], s[i], v)

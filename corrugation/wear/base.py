@@ -13,7 +13,9 @@ Contract of :meth:`WearLaw.rate` (NumPy arrays, broadcastable, SI):
 ``speed_m_s``      rolling speed V                             m/s
 =================  ==========================================  =====
 
-Returns an array ≥ 0 (zero where nothing slides). ``corrugation.wear.assembly``
+Returns an array ≥ 0 (zero where nothing slides). Optionally :meth:`WearLaw.cell_law` gives the
+law's compiled per-cell form (``corrugation.wear.cell``), which the local wear's kernel evaluates
+inside its loop; a law without one (None, the default) is evaluated on arrays. ``corrugation.wear.assembly``
 integrates it over the patch (FASTSIM's distribution, or a uniform patch) into wear
 depth per wheel passage across the contact width.
 
@@ -42,6 +44,10 @@ class WearLaw:
         return np.maximum(self._rate(p, t, s, np.asarray(speed_m_s, dtype=float)), 0.0)
 
     __call__ = rate
+
+    def cell_law(self):
+        """(code, params) of the compiled per-cell form in ``wear.cell``, or None (array route)."""
+        return None
 
     def _rate(self, p, t, s, v):  # pragma: no cover - abstract
         raise NotImplementedError

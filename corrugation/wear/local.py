@@ -46,15 +46,16 @@ law (Hertz + creep law + lag); this module re-evaluates the patch for the wear o
 
 from __future__ import annotations
 
+from collections import namedtuple
 from dataclasses import dataclass
 
 import numpy as np
 from numba import njit
 
 from ..contact.laws.fastsim import flexibilities
-from ..contact.patch.simplified import ellipse_pressure_kernel, transient_kernel
 from ..errors import ModelError
-from .local_kp import kp_chunk, kp_setup, store_step
+from .local_hertz import hertz_chunk
+from .local_kp import kp_chunk, kp_setup
 
 __all__ = [
     "local_wear_along_rail",
@@ -70,31 +71,6 @@ LOCAL_NORMALS = ("hertz", "nonhertz_fast", "exact")
 
 #: fewest grid cells along the mean patch length 2a (else the pass sampling is too coarse)
 MIN_CELLS_ALONG = 6
-
-
-@njit(cache=True, nogil=True)
-def _chunk(n0, n1, normal, a, b, flex, cre, x, y, parabolic, tx, ty, work, p_out, t_out, s_out):
-    """Transient steps n0..n1-1; fills pressure, |τ| and |slip| per step (m, nx, ny); carries (tx, ty)."""
-    nx, ny = tx.shape
-    p = np.zeros((nx, ny))
-    lead = np.zeros((nx, ny))
-    half = np.zeros(ny)
-    stick = np.zeros((nx, ny), dtype=np.bool_)
-    area = cre[5]
-    c = cre.copy()
-    fl = np.empty((3, ny))
-    for n in range(n0, n1):
-        k = n - n0
-        if normal[n] > 0.0:
-            ellipse_pressure_kernel(x, y, 0.0, 0.0, a[n], b[n], normal[n], area, parabolic, p, lead, half)
-        else:
-            p[:, :] = 0.0
-            lead[:, :] = 0.0
-        c[0], c[1], c[2] = flex[n, 3], flex[n, 4], flex[n, 5]
-        for j in range(ny):
-            fl[0, j], fl[1, j], fl[2, j] = flex[n, 0], flex[n, 1], flex[n, 2]
-        transient_kernel(tx, ty, cre[4], p, lead, x, y, c, fl, work, stick)
-        store_step(k, p, work, p_out, t_out, s_out, tx, ty)
 
 
 def local_wear_resampled(
@@ -138,6 +114,11 @@ def local_wear_resampled(
     return s.copy(), depth
 
 
+_Prepared = namedtuple("_Prepared", "grid N a b flex cre parabolic rough hz kp exact")
+_NO_LAW = np.zeros(1)
+_NO_DEPTH = np.zeros(0)
+
+
 @dataclass(frozen=True)
 class MovingGrid:
     """The grid moving with the contact: ``pad`` steps before the record's first sample (and after
@@ -156,29 +137,9 @@ class MovingGrid:
     wband: np.ndarray
 
 
-def local_patch_steps(
-    x_m,
-    normal_force_n,
-    xi,
-    eta,
-    phi_1_m,
-    contact_model,
-    strips: int = 15,
-    margin: float = 1.15,
-    pressure: str = "parabolic",
-    chunk: int = 1024,
-    a_m=None,
-    b_m=None,
-    normal: str = "hertz",
-    roughness_m=None,
-    speed_m_s: float | None = None,
-):
-    """(:class:`MovingGrid`, iterator of (n0, p, |τ|, |slip|)) of the transient patch along the record.
-
-    Arguments as :func:`local_wear_along_rail` (``speed_m_s``: only reported by ``exact``); each
-    item holds steps n0 … n0 + m − 1 as arrays (m, nx, ny) of pressure [Pa], traction magnitude
-    [Pa] and slip magnitude [-]. None when the record has no contact.
-    """
+def _prepare(x_m, normal_force_n, xi, eta, phi_1_m, contact_model, strips, margin, pressure, a_m, b_m, normal,
+             roughness_m):  # fmt: skip
+    """The moving grid and the padded histories of :func:`local_patch_steps` (None: no contact)."""
     if normal not in LOCAL_NORMALS:
         raise ModelError(f"local wear normal contact {normal!r}: expected one of {', '.join(LOCAL_NORMALS)}")
     kp = normal == "nonhertz_fast"
@@ -236,7 +197,41 @@ def local_patch_steps(
     flex = np.column_stack([l1, l2, l3, xi, eta, phi_1_m]).astype(float)
     cre = np.array([0.0, 0.0, 0.0, contact_model.friction_coefficient, dx, dx * dy])
     parabolic = pressure == "parabolic"
+    return _Prepared(grid, N, a, b, flex, cre, parabolic, rough, hz, kp, exact)
 
+
+def local_patch_steps(
+    x_m,
+    normal_force_n,
+    xi,
+    eta,
+    phi_1_m,
+    contact_model,
+    strips: int = 15,
+    margin: float = 1.15,
+    pressure: str = "parabolic",
+    chunk: int = 256,
+    a_m=None,
+    b_m=None,
+    normal: str = "hertz",
+    roughness_m=None,
+    speed_m_s: float | None = None,
+):
+    """(:class:`MovingGrid`, iterator of (n0, p, |τ|, |slip|)) of the transient patch along the record.
+
+    Arguments as :func:`local_wear_along_rail` (``speed_m_s``: only reported by ``exact``); each
+    item holds steps n0 … n0 + m − 1 as arrays (m, nx, ny) of pressure [Pa], traction magnitude
+    [Pa] and slip magnitude [-], valid until the next item (the buffers are reused: copy to keep).
+    None when the record has no contact.
+    """
+    prep = _prepare(
+        x_m, normal_force_n, xi, eta, phi_1_m, contact_model, strips, margin, pressure, a_m, b_m, normal, roughness_m
+    )
+    if prep is None:
+        return None
+    grid, N, a, b, flex, cre, parabolic, rough, hz, kp, exact = prep
+    n, xc, yc, dx, dy, half_cells, pad = grid.steps, grid.xc, grid.yc, grid.dx, grid.dy, grid.half_cells, grid.pad
+    nx, strips, wband = xc.size, yc.size, grid.wband
     if exact:
         from .local_exact import exact_chunks
 
@@ -253,9 +248,11 @@ def local_patch_steps(
             creep = np.ascontiguousarray(flex[:, 3:6])
             d_guess = hz.penetration(N)  # first approach of the KP load iteration after loss of contact
             state = np.array([0.0, 0.0, 0.0, -1.0, 0.0])
+        # one set of output buffers for all chunks: fresh ones would be page-faulted in every time
+        bufs = [np.empty((min(chunk, n), nx, strips)) for _ in range(3)]
         for n0 in range(0, n, chunk):
             n1 = min(n, n0 + chunk)
-            p_o, t_o, s_o = (np.empty((n1 - n0, nx, strips)) for _ in range(3))
+            p_o, t_o, s_o = (v[: n1 - n0] for v in bufs)
             if kp:
                 kp_chunk(
                     n0, n1, N, rough, creep, d_guess, half_cells, ks.quad, xc, yc, dx, dy, ks.eps, ks.table,
@@ -270,7 +267,10 @@ def local_patch_steps(
                         "(raise margin, or reduce the roughness)"
                     )
             else:
-                _chunk(n0, n1, N, a, b, flex, cre, xc, yc, parabolic, tx, ty, work, p_o, t_o, s_o)
+                hertz_chunk(
+                    n0, n1, N, a, b, flex, cre[3], dx, cre[5], xc, yc, parabolic, tx, ty, p_o, t_o, s_o, -1, _NO_LAW,
+                    0.0, wband, _NO_DEPTH,
+                )  # fmt: skip
             yield n0, p_o, t_o, s_o
 
     return grid, chunks()
@@ -288,7 +288,7 @@ def local_wear_along_rail(
     strips: int = 15,
     margin: float = 1.15,
     pressure: str = "parabolic",
-    chunk: int = 1024,
+    chunk: int = 256,
     a_m=None,
     b_m=None,
     normal: str = "hertz",
@@ -310,6 +310,24 @@ def local_wear_along_rail(
     edge cells or a step does not converge (the error names the rail sample).
     """
     n_rec = np.asarray(x_m).size
+    cell = wear_law.cell_law() if normal == "hertz" else None
+    if cell is not None:
+        # the law inside the compiled patch loop: the same depth as the array route below to
+        # round-off (tests/wear/test_local_hertz.py), without its (steps, cells) arrays
+        prep = _prepare(
+            x_m, normal_force_n, xi, eta, phi_1_m, contact_model, strips, margin, pressure, a_m, b_m, normal, None
+        )
+        if prep is None:
+            return np.zeros(n_rec)
+        g = prep.grid
+        depth = np.zeros(g.steps)
+        nx, ny = g.xc.size, g.yc.size
+        tx, ty, scratch = np.zeros((nx, ny)), np.zeros((nx, ny)), np.zeros((1, nx, ny))
+        hertz_chunk(
+            0, g.steps, prep.N, prep.a, prep.b, prep.flex, prep.cre[3], g.dx, prep.cre[5], g.xc, g.yc, prep.parabolic,
+            tx, ty, scratch, scratch, scratch, cell[0], cell[1], float(speed_m_s), g.wband, depth,
+        )  # fmt: skip
+        return depth[g.pad : g.pad + n_rec]
     out = local_patch_steps(
         x_m, normal_force_n, xi, eta, phi_1_m, contact_model, strips, margin, pressure, chunk, a_m, b_m, normal,
         roughness_m, speed_m_s,
@@ -317,17 +335,26 @@ def local_wear_along_rail(
     if out is None:
         return np.zeros(n_rec)
     grid, chunks = out
-    n, c, nx, dx = grid.steps, grid.half_cells, grid.xc.size, grid.dx
+    n, c, dx = grid.steps, grid.half_cells, grid.dx
     depth = np.zeros(n)
     for n0, p_o, t_o, s_o in chunks:
-        m = p_o.shape[0]
-        n1 = n0 + m
         rate = wear_law.rate(p_o, t_o, s_o, speed_m_s)  # depth per rolled length [m/m]
-        col = (rate * dx) @ grid.wband  # (m, nx): depth deposited per step and cell
-        for i in range(nx):
-            # cell i lies over rail samples n0 + i − c … n1 − 1 + i − c: one contiguous run
-            lo, hi = n0 + i - c, n1 + i - c
-            k0, k1 = max(0, -lo), m - max(0, hi - n)
-            if k1 > k0:
-                depth[lo + k0 : lo + k1] += col[k0:k1, i]
+        _deposit(np.ascontiguousarray(rate), grid.wband, dx, n0, c, depth)
     return depth[grid.pad : grid.pad + n_rec]
+
+
+@njit(cache=True, nogil=True)
+def _deposit(rate, wband, dx, n0, c, depth):
+    """depth[n + i − c] += Δ Σ_j rate[n − n0, i, j] w_j: the depth the cells of steps n0 … remove
+    over one step (rate [m/m] × the rolled Δ), laterally averaged (w_j), on the rail samples under
+    them (cell i at step n over sample n + i − c)."""
+    m, nx, ny = rate.shape
+    n = depth.size
+    for k in range(m):
+        for i in range(nx):
+            r = n0 + k + i - c
+            if 0 <= r < n:
+                acc = 0.0
+                for j in range(ny):
+                    acc += rate[k, i, j] * wband[j]
+                depth[r] += acc * dx

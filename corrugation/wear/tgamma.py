@@ -17,6 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from .base import WearLaw, register
+from .cell import TGAMMA
 from .params import TGammaParams
 
 
@@ -27,6 +28,12 @@ class TGamma(WearLaw):
         self._upper = np.array([r.upper_limit_n_mm2 for r in self.params.regimes])
         self._slope = np.array([r.slope for r in self.params.regimes])
         self._icpt = np.array([r.intercept for r in self.params.regimes])
+        n = len(self._upper)
+        self._prm = np.concatenate([[1e-3 / self.params.density_kg_m3, n], self._upper, self._slope, self._icpt])
+
+    def cell_law(self):
+        """(``cell.TGAMMA``, constants): the compiled per-cell form (``wear.cell``)."""
+        return TGAMMA, self._prm
 
     def wear_rate_ug_m_mm2(self, wear_index_n_mm2):
         """K [µg/(m·mm²)] at Tγ/A [N/mm²] (≥ 0)."""

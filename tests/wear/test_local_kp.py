@@ -25,7 +25,8 @@ KP = {"normal": "nonhertz_fast"}
 
 def _steps(*args, **kw):
     grid, chunks = local_patch_steps(*args, **kw)
-    p, t, s = (np.concatenate(v) for v in zip(*((c[1], c[2], c[3]) for c in chunks)))
+    # each item's arrays are reused by the next (``local_patch_steps``): copied as they come
+    p, t, s = (np.concatenate(v) for v in zip(*((c[1].copy(), c[2].copy(), c[3].copy()) for c in chunks)))
     return grid, p, t, s
 
 

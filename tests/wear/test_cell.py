@@ -22,7 +22,7 @@ V = 30.0
 def _inputs(n=4000, seed=7):
     rng = np.random.default_rng(seed)
     p = rng.uniform(-2e8, 3.5e9, n)  # Pa: past the Jendel map's pressure limit (0.8 H ≈ 2.8 GPa)
-    t = rng.uniform(-1e9, 1e9, n)  # Pa
+    t = rng.uniform(-3e9, 3e9, n)  # Pa: the T-gamma index |τ s| up to 120 N/mm², past its last limit
     s = rng.uniform(-0.04, 0.04, n)  # sliding speed |s| V up to 1.2 m/s: all three Archard regimes
     s[::7] = 0.0
     return p, t, s

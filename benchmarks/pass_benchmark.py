@@ -6,7 +6,7 @@ Both routes integrate the same equations (static correction off, as the solve_iv
 requires). Equal accuracy: on a short window both are compared with a tight solve_ivp
 reference (rtol 1e-10); solve_ivp's tolerance is the loosest whose error is not larger than
 the production integrator's. solve_ivp is timed on that window (its cost per simulated
-second is steady), the production integrator on the whole pass. Median of 3 runs.
+second is steady), the production integrator on the whole pass (median of RUNS = 7; solve_ivp median of 3).
 
 Also the complete contact (exact-theory transient fit in the pass, local wear inside the patch):
 real-time factor of the stepping and of the whole pass with its wear (target ≥ 3).
@@ -24,6 +24,7 @@ import numpy as np
 
 from corrugation.contact.model import ContactModel
 from corrugation.dynamics.assembly import build_coupled
+from corrugation.dynamics.kernel_multi import STEP_ROWS
 from corrugation.dynamics.params import OperatingParams, PassSettings
 from corrugation.dynamics.reference import reference_pass
 from corrugation.dynamics.run import run_pass
@@ -41,6 +42,7 @@ from corrugation.wheelset.build import build_wheelset
 ROOT = Path(__file__).resolve().parents[1]
 DT = 4e-5  # production step: accuracy-limited (checks.py allows 9e-5 here)
 DT_FINE = 2e-5
+RUNS = 7  # timed runs per figure (medians): this machine's speed drifts by up to 1.5× within minutes
 T_PASS = 0.5
 T_WINDOW = 0.002
 
@@ -68,13 +70,13 @@ def flops_per_step(system) -> float:
     """Operation count of one kernel step (a multiply–add counts 2; complex × complex 8, complex ×
     real 4), for the structure of ``kernel_multi`` / ``kernel_track``."""
     m = int(np.sum(system.wheelset.lam.imag >= -1e-9))  # conjugate-half modes
-    n_out = system.wheelset.C.shape[0]
     nt = len(system.track.cz.lam) + len(system.track.cy.lam)  # complex track modes
-    # free response (E z 8, P12 u 8, + b0 2), outputs (n_out real dots of 2 m), accept (6 inputs, z 8)
-    wheel = m * (18 + 4 * n_out + 6 * 4 + 8)
+    # free response (E z 8, P12 u 8, + b0 2), the outputs a step reads (real dots of 2 m), accept
+    # (6 inputs, z 8); the other outputs only at sampled steps
+    wheel = m * (18 + 4 * len(STEP_ROWS) + 6 * 4 + 8)
     # per mode and direction, one wheelset on a symmetric track: cubic of one rail (2 × 6), input
     # of both rails (6), free response E z_f + Q u (16) + prediction hφ2 u_pred (8) + σ (8),
-    # projections (7), accepted input (6)
+    # projections (7), the last step's accepted input formed in the same pass (6)
     track = nt * (12 + 6 + 32 + 7 + 6)
     # ~3 Newton iterations: affine outputs (8 × 6), the law for two contacts (~60 each), LU solve
     contact = 3.0 * (8 * 6 * 2 + 2 * 60 + 6 * 6 * 2) + 14 * 10
@@ -106,7 +108,7 @@ def complete_contact(ws, tm, veh, rough) -> tuple[float, float]:
     s = build_coupled(ws, tm, (ContactModel(cp), ContactModel(cp)), veh, op, st, (x0 - 0.1, x0 + 30 * T_PASS + 0.1))
     run_pass(s, rough, x0, wear_law=law)  # compile / warm
     walls, steps = [], []
-    for _ in range(3):
+    for _ in range(RUNS):
         t0 = time.perf_counter()
         r = run_pass(s, rough, x0, wear_law=law)
         walls.append(time.perf_counter() - t0)
@@ -127,15 +129,15 @@ def main():
     )
     run_pass(system, rough, x0)  # compile / warm
     times = []
-    for _ in range(3):
+    for _ in range(RUNS):
         r = run_pass(system, rough, x0)
         times.append(r.info.extra["stepping_time_s"])
     t_med = statistics.median(times)
     rtf = T_PASS / t_med
     us_step = t_med / r.info.extra["n_steps"] * 1e6
     print(
-        f"production (exponential + implicit contact): median {t_med:.3f} s → {rtf:.2f}× real time, "
-        f"{us_step:.2f} µs/step"
+        f"production (exponential + implicit contact): median of {RUNS} {t_med:.3f} s → {rtf:.2f}× real time, "
+        f"{us_step:.2f} µs/step (fastest run {T_PASS / min(times):.2f}×)"
     )
     fine, _ = system_for(ws, tm, cp, veh, T_PASS, DT_FINE)
     run_pass(fine, rough, x0)
@@ -174,7 +176,7 @@ def main():
     complete_rtf, complete_step_rtf = complete_contact(ws, tm, veh, rough)
     print(
         f"complete contact (exact-theory transient fit + local wear inside the patch): {complete_step_rtf:.2f}× "
-        f"real time stepping, {complete_rtf:.2f}× with the local wear (median of 3)"
+        f"real time stepping, {complete_rtf:.2f}× with the local wear (median of {RUNS})"
     )
     fl = flops_per_step(system)
     frac = fl / (us_step * 1e-6) / peak_flops()

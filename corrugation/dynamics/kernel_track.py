@@ -164,34 +164,31 @@ def sweep(d, zfr, zfi, ur, ui, es, xis, f_old, f_pred, anr, ani, wr, wi, proj):
     Ar, Ai, R, sym = d[12], d[13], d[15], d[16] == 1
     n = len(zfr)
     W = len(f_pred) // 2
-    for k in range(n):
-        wr[k] = 0.0
-        wi[k] = 0.0
-        ur[k] = 0.0
-        ui[k] = 0.0
     for w in range(W):
-        # both rails of a wheelset share the element: one pass evaluates both cubics
+        # both rails of a wheelset share the element: one pass evaluates both cubics. The first
+        # wheelset assigns the sums, the others add to them (no separate zeroing pass)
         e = es[w]
         xi = xis[w]
         p, q = 2 * w, 2 * w + 1
         fp, fq = f_pred[p], f_pred[q]
         op, oq = f_old[p], f_old[q]
+        keep = 0.0 if w == 0 else 1.0
         if sym:  # rail 1 is R · rail 0: its row of (anr, ani) is not written (consumers use R)
             for k in range(n):
                 go = op + R[k] * oq
-                ur[k] -= anr[p, k] * go
-                ui[k] -= ani[p, k] * go
+                ur[k] = keep * ur[k] - anr[p, k] * go
+                ui[k] = keep * ui[k] - ani[p, k] * go
                 apr = Ar[0, e, 0, k] + xi * (Ar[0, e, 1, k] + xi * (Ar[0, e, 2, k] + xi * Ar[0, e, 3, k]))
                 api = Ai[0, e, 0, k] + xi * (Ai[0, e, 1, k] + xi * (Ai[0, e, 2, k] + xi * Ai[0, e, 3, k]))
                 anr[p, k] = apr
                 ani[p, k] = api
                 g = fp + R[k] * fq
-                wr[k] -= apr * g
-                wi[k] -= api * g
+                wr[k] = keep * wr[k] - apr * g
+                wi[k] = keep * wi[k] - api * g
             continue
         for k in range(n):
-            ur[k] -= anr[p, k] * op + anr[q, k] * oq
-            ui[k] -= ani[p, k] * op + ani[q, k] * oq
+            ur[k] = keep * ur[k] - (anr[p, k] * op + anr[q, k] * oq)
+            ui[k] = keep * ui[k] - (ani[p, k] * op + ani[q, k] * oq)
             apr = Ar[0, e, 0, k] + xi * (Ar[0, e, 1, k] + xi * (Ar[0, e, 2, k] + xi * Ar[0, e, 3, k]))
             api = Ai[0, e, 0, k] + xi * (Ai[0, e, 1, k] + xi * (Ai[0, e, 2, k] + xi * Ai[0, e, 3, k]))
             aqr = Ar[1, e, 0, k] + xi * (Ar[1, e, 1, k] + xi * (Ar[1, e, 2, k] + xi * Ar[1, e, 3, k]))
@@ -200,8 +197,8 @@ def sweep(d, zfr, zfi, ur, ui, es, xis, f_old, f_pred, anr, ani, wr, wi, proj):
             ani[p, k] = api
             anr[q, k] = aqr
             ani[q, k] = aqi
-            wr[k] -= apr * fp + aqr * fq
-            wi[k] -= api * fp + aqi * fq
+            wr[k] = keep * wr[k] - (apr * fp + aqr * fq)
+            wi[k] = keep * wi[k] - (api * fp + aqi * fq)
     for k in range(n):
         fr = Er[k] * zfr[k] - Ei[k] * zfi[k] + Qr[k] * ur[k] - Qi[k] * ui[k]
         fi = Er[k] * zfi[k] + Ei[k] * zfr[k] + Qr[k] * ui[k] + Qi[k] * ur[k]

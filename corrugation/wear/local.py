@@ -30,7 +30,8 @@ contact's ``patch_filter`` on it is already averaged over the patch once. On a s
 KP patch has the Hertz area but a/b = √(B/A) (band 2b₀ still Hertz's), and its wear is close to
 ``hertz`` with ``pressure="ellipsoidal"`` (KP's profile), not to the parabolic default: at the
 small creepage of a traction pass the two Hertz profiles differ by ~1.7× in T-gamma wear
-(tangent_flexible: 2.12e-10, ellipsoidal 1.23e-10, KP 1.17e-10 m per passage). Cost ≈ 2× hertz.
+(tangent_flexible: 2.12e-10, ellipsoidal 1.23e-10, KP 1.17e-10 m per passage). Cost ≈ 40× hertz
+(whose steps have a vectorised kernel of their own, ``local_hertz``).
 
 ``"exact"`` (``wear.local_exact``): at every step one transient step of the registry solver
 ``exact`` (Kalker's exact theory: half-space influence coefficients, normal and tangential) on

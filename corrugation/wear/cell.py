@@ -10,7 +10,7 @@ None, and the kernels that need one fall back to the array route.
 code    law        params
 ======  =========  ==========================================================================
 0       archard    v1, v2 [m/s], k_mild, k_severe, k_oxidative, k_seizure [-], p_lim, H [Pa]
-1       tgamma     1e-3/ρ [m³/kg·…], n, then n upper limits [N/mm²], n slopes, n intercepts
+1       tgamma     1e-3/ρ [m³/kg] (K in µg/(m·mm²) → m/m), n, n upper limits [N/mm²], slopes, intercepts
 ======  =========  ==========================================================================
 """
 

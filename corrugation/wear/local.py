@@ -115,7 +115,7 @@ def local_wear_resampled(
     return s.copy(), depth
 
 
-_Prepared = namedtuple("_Prepared", "grid N a b flex cre parabolic rough hz kp exact")
+_Prepared = namedtuple("_Prepared", "grid N a b flex mu parabolic rough hz kp exact")
 _NO_LAW = np.zeros(1)
 _NO_DEPTH = np.zeros(0)
 
@@ -196,9 +196,8 @@ def _prepare(x_m, normal_force_n, xi, eta, phi_1_m, contact_model, strips, margi
     safe_a, safe_b = np.where(on, a, 1.0), np.where(on, b, 1.0)
     l1, l2, l3 = flexibilities(safe_a, safe_b, g, contact_model.c11, contact_model.c22, contact_model.c23)
     flex = np.column_stack([l1, l2, l3, xi, eta, phi_1_m]).astype(float)
-    cre = np.array([0.0, 0.0, 0.0, contact_model.friction_coefficient, dx, dx * dy])
     parabolic = pressure == "parabolic"
-    return _Prepared(grid, N, a, b, flex, cre, parabolic, rough, hz, kp, exact)
+    return _Prepared(grid, N, a, b, flex, contact_model.friction_coefficient, parabolic, rough, hz, kp, exact)
 
 
 def local_patch_steps(
@@ -230,7 +229,7 @@ def local_patch_steps(
     )
     if prep is None:
         return None
-    grid, N, a, b, flex, cre, parabolic, rough, hz, kp, exact = prep
+    grid, N, a, b, flex, mu, parabolic, rough, hz, kp, exact = prep
     n, xc, yc, dx, dy, half_cells, pad = grid.steps, grid.xc, grid.yc, grid.dx, grid.dy, grid.half_cells, grid.pad
     nx, strips, wband = xc.size, yc.size, grid.wband
     if exact:
@@ -243,8 +242,8 @@ def local_patch_steps(
     def chunks():
         tx = np.zeros((nx, strips))
         ty = np.zeros((nx, strips))
-        work = np.zeros((5, nx, strips))
         if kp:
+            work = np.zeros((5, nx, strips))
             ks = kp_setup(contact_model, xc, yc, dx, dy)
             creep = np.ascontiguousarray(flex[:, 3:6])
             d_guess = hz.penetration(N)  # first approach of the KP load iteration after loss of contact
@@ -269,7 +268,7 @@ def local_patch_steps(
                     )
             else:
                 hertz_chunk(
-                    n0, n1, N, a, b, flex, cre[3], dx, cre[5], xc, yc, parabolic, tx, ty, p_o, t_o, s_o, -1, _NO_LAW,
+                    n0, n1, N, a, b, flex, mu, dx, dx * dy, xc, yc, parabolic, tx, ty, p_o, t_o, s_o, -1, _NO_LAW,
                     0.0, wband, _NO_DEPTH,
                 )  # fmt: skip
             yield n0, p_o, t_o, s_o
@@ -325,7 +324,7 @@ def local_wear_along_rail(
         nx, ny = g.xc.size, g.yc.size
         tx, ty, scratch = np.zeros((nx, ny)), np.zeros((nx, ny)), np.zeros((1, nx, ny))
         hertz_chunk(
-            0, g.steps, prep.N, prep.a, prep.b, prep.flex, prep.cre[3], g.dx, prep.cre[5], g.xc, g.yc, prep.parabolic,
+            0, g.steps, prep.N, prep.a, prep.b, prep.flex, prep.mu, g.dx, g.dx * g.dy, g.xc, g.yc, prep.parabolic,
             tx, ty, scratch, scratch, scratch, cell[0], cell[1], float(speed_m_s), g.wband, depth,
         )  # fmt: skip
         return depth[g.pad : g.pad + n_rec]

@@ -44,6 +44,7 @@ from ..track.modal import TrackModalModel
 from ..wheelset.model import EulerianWheelset
 from ..wheelset.rigid import canonicalize_rigid, restrict_modes
 from . import contact_law as col
+from .contact_frame import rotate_wheelset
 from .discretise import conjugate_half, modes_of
 from .params import OperatingParams, PassSettings, VehicleParams
 
@@ -186,8 +187,15 @@ def _rotation_scale(ws, mode: int, axis: np.ndarray) -> float:
 
 
 def build_wheelset_part(
-    ws: EulerianWheelset, contact_names, vehicle: VehicleParams, op: OperatingParams, settings: PassSettings
+    ws: EulerianWheelset,
+    contact_names,
+    vehicle: VehicleParams,
+    op: OperatingParams,
+    settings: PassSettings,
+    frame_gammas=(0.0, 0.0),
 ) -> WheelsetPart:
+    """``frame_gammas`` (2,) [rad]: the contact frames' angles (``contact_frame``): the contact
+    force columns of B and the contact output rows of C are in those frames."""
     ws = canonicalize_rigid(ws)
     rigid = np.array([k == "rigid" for k in ws.modes.kind])
     keep = rigid | (ws.modes.f_hz <= settings.wheelset_max_frequency_hz)
@@ -220,8 +228,9 @@ def build_wheelset_part(
     b = omega_eff**2 * ws.centrifugal_load.copy()
     b[ws.modes.index_of("translation_z")] -= g * np.sqrt(ws.mass_kg)
     preload = -(vehicle.axle_load_n - ws.mass_kg * g) / 2.0
-    for j in range(2):
-        b += phij[j].T @ np.array([0.0, op.lateral_force_n / 2.0, preload])
+    for j in range(2):  # journal 0 at +y (left): the yaw moment M as ∓M/(2 y_j) along x
+        fx_yaw = (-1.0 if j == 0 else 1.0) * op.yaw_moment_nm / (2.0 * yj)
+        b += phij[j].T @ np.array([fx_yaw, op.lateral_force_n / 2.0, preload - op.journal_loads_n[j]])
     spin_scale = _rotation_scale(ws, s, np.array([0.0, 1.0, 0.0]))
     b[s] += axle_torque_nm(op, r_c) * spin_scale
     yaw_scale = _rotation_scale(ws, ws.modes.index_of("yaw"), np.array([0.0, 0.0, 1.0]))
@@ -258,6 +267,7 @@ def build_wheelset_part(
         C[r0 + 3 : r0 + 6, nq : nq + n] = phic[c]
     C[-2, i_s] = spin_scale  # δΩ [rad/s]
     C[-1, nq + ws.modes.index_of("yaw")] = yaw_scale  # yaw rate [rad/s]
+    B, C = rotate_wheelset(B, C, frame_gammas, N_OUT_PER_CONTACT)
     lam, V, Vinv = modes_of(
         A,
         "wheelset state matrix",
@@ -376,7 +386,16 @@ def build_track_part(
 
 
 # ----------------------------------------------------------------------------- contact
-def build_contact_part(models, names, rails, points, speed_m_s, wheel_radius_m) -> ContactPart:
+def frame_gammas(models, settings: PassSettings) -> tuple[float, float]:
+    """The contact frames' angles [rad] of the (left, right) contact models: their contact angles,
+    or 0 with ``settings.contact_frame = "vertical"``."""
+    if settings.contact_frame == "vertical":
+        return 0.0, 0.0
+    return tuple(float(getattr(m.point, "contact_angle_rad", 0.0)) for m in models)
+
+
+def build_contact_part(models, names, rails, points, speed_m_s, wheel_radius_m, gammas=(0.0, 0.0)) -> ContactPart:
+    """``gammas`` (2,) [rad]: the contact frames' angles (``contact_law.GAMMA``)."""
     consts = np.zeros((2, col.N_CONSTS))
     for c, m in enumerate(models):
         law = m.law.name
@@ -401,6 +420,7 @@ def build_contact_part(models, names, rails, points, speed_m_s, wheel_radius_m) 
         k[col.PHI0] = -np.sin(gamma) / wheel_radius_m
         k[col.A_UNIT] = m.hertz.a_unit_m
         k[col.TRANSIENT] = 1.0 if ns.enabled and ns.model == "exact_fit" else 0.0
+        k[col.GAMMA] = gammas[c]
     return ContactPart(tuple(models), tuple(names), tuple(rails), np.asarray(points), consts)
 
 
@@ -430,11 +450,12 @@ def build_coupled(
     if op.speed_m_s <= 0:
         raise ModelError(f"operating.speed_m_s = {op.speed_m_s}: the pass needs a positive rolling speed")
     names, rails = assign_rails(ws)
-    wpart = build_wheelset_part(ws, names, vehicle, op, settings)
+    gammas = frame_gammas(contact_models, settings)
+    wpart = build_wheelset_part(ws, names, vehicle, op, settings, gammas)
     tpart = build_track_part(tm, rails, x_range, settings.static_correction, settings.lateral, settings.track_damping)
     pts = np.array([wpart.ws.contact_points[n].xyz for n in names])
     r = float(np.mean([wpart.ws.contact_points[n].r for n in names]))
-    cpart = build_contact_part(contact_models, names, rails, pts, op.speed_m_s, r)
+    cpart = build_contact_part(contact_models, names, rails, pts, op.speed_m_s, r, gammas)
     if op.longitudinal == "force":  # each wheel holds half the prescribed longitudinal force
         cpart.consts[:, col.FX_MODE] = 1.0
         cpart.consts[:, col.FX_SET] = op.tangential_force_n / 2.0

@@ -28,6 +28,7 @@ column           meaning                                                  unit
 ``FX_MODE``      1.0: prescribed tangential force (``FX_SET``), 0.0: law  -
 ``FX_SET``       prescribed longitudinal force on the wheel               N
 ``TRANSIENT``    1.0: the law's inputs filtered by the exact-theory fit   -
+``GAMMA``        contact angle γ of the contact frame (normal about +x)   rad
 ===============  =======================================================  ========
 
 ``XI0`` / ``ETA0C`` carry creepages that the rigid-body states of the pass do not produce
@@ -35,6 +36,10 @@ column           meaning                                                  unit
 on tangent track. ``FX_MODE`` = 1 is the longitudinal condition ``force``: the longitudinal
 creep force is the prescribed ``FX_SET`` (bounded by μN) whatever the creepage, which then
 follows from the wheelset's spin freely (no creep damping of the spin).
+
+``GAMMA`` is the rotation of the contact frame (:mod:`.contact_frame`): the forces of a contact
+are (f_x, f_t, N) in that frame and :func:`contact_quantities` takes the wheel's and the rail's
+motion projected on it (0: the vertical normal of a flat or centred contact).
 
 ``TRANSIENT`` = 1 is ``non_steady.model: exact_fit``: instead of lagging the law's output
 (``TAU_UNIT``, then 0), the law's *inputs* are filtered, F = law(N_f, ξ_f, η_f, φ_f) with
@@ -75,7 +80,8 @@ ETA0C = 13
 FX_MODE = 14
 FX_SET = 15
 TRANSIENT = 16
-N_CONSTS = 17
+GAMMA = 17
+N_CONSTS = 18
 
 #: filtered inputs of the law per contact (``TRANSIENT``): N, ξ, η, φ; which fit each uses
 N_FILTERED = 4
@@ -107,18 +113,21 @@ CONTACT_FIELDS = (
     "fx_mode",
     "fx_set",
     "transient",
+    "gamma",
 )
 
 
 def contact_quantities(u_z, v_x, v_y, rail_z, rail_vy, rough, spin_rate, speed, xi0, eta0, phi0):
     """(δ, ξ, η, φ) of one contact: penetration δ = w_rail + r − u_z [m]; creepages
-    ξ = v_x/V + ξ0, η = (v_y − ẇ_rail,y)/V + η0 [-]; spin φ = φ0 + δΩ/V [1/m].
+    ξ = v_x/V + ξ0, η = (v_y − ẇ_rail,y)/V + η0 [-]; spin φ = φ0 + ω_n/V [1/m].
 
-    u_z, v_x, v_y: wheel surface vertical displacement [m] and material velocity perturbation
-    [m/s]; rail_z, rail_vy: rail vertical displacement [m] and lateral velocity [m/s]; rough:
-    roughness [m]; spin_rate: spin-rate perturbation δΩ [rad/s]; speed V [m/s]; ξ0: the XI0
-    column; η0: lateral creepage offset (angle of attack of the steady state plus the ETA0C
-    column); φ0: the PHI0 column. Offsets 0 give the affine (compliance) part."""
+    Every input is a component in the contact frame (``GAMMA``, :mod:`.contact_frame`): ``z`` the
+    normal n, ``y`` the lateral tangent t (the global axes at γ = 0). u_z, v_x, v_y: wheel surface
+    normal displacement [m] and material velocity perturbation along x and t [m/s]; rail_z,
+    rail_vy: rail displacement along n [m] and velocity along t [m/s]; rough: roughness along n
+    [m]; spin_rate: the perturbation ω_n of the wheel's angular velocity about n [rad/s]; speed V
+    [m/s]; ξ0: the XI0 column; η0: lateral creepage offset (angle of attack of the steady state
+    plus the ETA0C column); φ0: the PHI0 column. Offsets 0 give the affine (compliance) part."""
     return rail_z + rough - u_z, v_x / speed + xi0, (v_y - rail_vy) / speed + eta0, phi0 + spin_rate / speed
 
 

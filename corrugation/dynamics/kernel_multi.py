@@ -37,7 +37,7 @@ import numpy as np
 from numba import njit
 
 from . import kernel_track as kt
-from .contact_law import ETA0C, N_FILTERED, N_POLES, PHI0, TRANSIENT, XI0
+from .contact_law import ETA0C, GAMMA, N_FILTERED, N_POLES, PHI0, TRANSIENT, XI0
 from .kernel import FAST, _contact_law, _element, _interp_uniform, _invert, _quantities
 
 #: Stacked wheelset propagators, W wheelsets padded to m states: E, P1, P2 (W, m), Bt (W, m, 12),
@@ -67,6 +67,17 @@ OUT_W = 6
 N_JOURNAL = 12  # journal outputs per wheelset: u (2 × 3), v (2 × 3)
 #: wheelset output rows a step needs: u_z, v_x, v_y of each contact and the yaw rate
 STEP_ROWS = (2, 3, 4, OUT_W + 2, OUT_W + 3, OUT_W + 4, 13)
+
+
+@njit(**FAST)
+def _track_loads(F, cg, sg, fz, fy):
+    """The global vertical fz and lateral fy (2W,) [N] of the contact forces F = (f_x, f_t, N) per
+    contact in their frames (``contact_frame.track_loads``; cg, sg: cos γ, sin γ per contact)."""
+    for p in range(len(fz)):
+        ft = F[3 * p + 1]
+        n = F[3 * p + 2]
+        fz[p] = sg[p] * ft + cg[p] * n
+        fy[p] = cg[p] * ft - sg[p] * n
 
 
 @njit(**FAST)
@@ -115,9 +126,13 @@ def run_multi(n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, ro
     F = state[3]
     fz = np.empty(nc)
     fy = np.empty(nc)
+    consts = contact[0]
+    cg = np.empty(nc)
+    sg = np.empty(nc)
     for p in range(nc):
-        fz[p] = F[3 * p + 2]
-        fy[p] = F[3 * p + 1]
+        cg[p] = math.cos(consts[p, GAMMA])
+        sg[p] = math.sin(consts[p, GAMMA])
+    _track_loads(F, cg, sg, fz, fy)
     kt.input_sum(tdz, wz[2], wz[3], fz, wz[6], wz[7])
     kt.input_sum(tdy, wy[2], wy[3], fy, wy[6], wy[7])
     kt.state(tdz, wz[0], wz[1], wz[6], wz[7], zz[0], zz[1])
@@ -149,7 +164,7 @@ def _run(
     nf = 6 * W
     ny8 = 8 * W
     n_out = Cw.shape[1]
-    i_yaw, i_j = 13, 14  # wheelset output rows (module docstring): yaw rate, first journal row
+    i_spin, i_yaw, i_j = 12, 13, 14  # wheelset output rows (module docstring): δΩ, yaw rate, first journal row
     n_fr, mf = Ef.shape
     any_frame = False
     for w in range(W):
@@ -158,7 +173,23 @@ def _run(
     zfrz, zfiz, anrz, aniz, wrz, wiz, urz, uiz = wz
     zfry, zfiy, anry, aniy, wry, wiy, ury, uiy = wy
     Zf = np.empty((W, m), dtype=np.complex128)
-    ywf = np.empty((W, n_out))
+    ywf = np.zeros((W, n_out))
+    # the contact frames (``contact_frame``): cos γ, sin γ per contact; ``rotated`` when any γ ≠ 0,
+    # which needs the track's other outputs (vertical velocity, lateral displacement) and δΩ too
+    cgp = np.empty(nc)
+    sgp = np.empty(nc)
+    rotated = False
+    for p in range(nc):
+        cgp[p] = math.cos(consts[p, GAMMA])
+        sgp[p] = math.sin(consts[p, GAMMA])
+        if sgp[p] != 0.0:
+            rotated = True
+    projz2 = np.zeros(nc)
+    projy2 = np.zeros(nc)
+    compz2 = np.zeros((nc, 2))
+    compy2 = np.zeros((nc, 2))
+    w2z = (np.zeros(len(zzr)), np.zeros(len(zzr)))
+    w2y = (np.zeros(len(zyr)), np.zeros(len(zyr)))
     projz = np.empty(nc)
     projy = np.empty(nc)
     compz = np.empty((nc, 2))
@@ -217,9 +248,7 @@ def _run(
         for rr in range(2):
             kt.coefficients(tdz, rr, e0, xi0, anrz, aniz, 2 * w + rr)
             kt.coefficients(tdy, rr, e0, xi0, anry, aniy, 2 * w + rr)
-    for p in range(nc):
-        f_old_z[p] = F[3 * p + 2]
-        f_old_y[p] = F[3 * p + 1]
+    _track_loads(F, cgp, sgp, f_old_z, f_old_y)
     kt.input_sum(tdz, anrz, aniz, f_old_z, urz, uiz)
     kt.input_sum(tdy, anry, aniy, f_old_y, ury, uiy)
     kt.free_of_state(tdz, zzr, zzi, urz, uiz, zfrz, zfiz)
@@ -256,6 +285,11 @@ def _run(
                 for k in range(m):
                     acc += cr[k] * ZfR[k] - ci[k] * ZfI[k]
                 ywf[w, r] = acc
+            if rotated:  # δΩ: the spin about a tilted normal
+                acc = 0.0
+                for k in range(m):
+                    acc += CwR[w, i_spin, k] * ZfR[k] - CwI[w, i_spin, k] * ZfI[k]
+                ywf[w, i_spin] = acc
         # ---- track: one free response with all old forces; the outputs with every force at its
         # linear prediction, the implicit solve then corrects each wheelset's own (the coupling of
         # two wheelsets through the rail within one step is second order in h: module docstring)
@@ -263,20 +297,29 @@ def _run(
             Fp[j] = 2.0 * F[j] - F_prev[j]
             if j % 3 == 2 and Fp[j] < 0.0:
                 Fp[j] = 0.0
-        for p in range(nc):
-            f_pred_z[p] = Fp[3 * p + 2]
-            f_pred_y[p] = Fp[3 * p + 1]
-        kt.sweep(tdz, zfrz, zfiz, urz, uiz, es, xis, f_old_z, f_pred_z, anrz, aniz, wrz, wiz, projz)
-        kt.sweep(tdy, zfry, zfiy, ury, uiy, es, xis, f_old_y, f_pred_y, anry, aniy, wry, wiy, projy)
+        _track_loads(Fp, cgp, sgp, f_pred_z, f_pred_y)
+        kt.sweep(
+            tdz, zfrz, zfiz, urz, uiz, es, xis, f_old_z, f_pred_z, anrz, aniz, wrz, wiz, projz, rotated,
+            w2z[0], w2z[1], projz2,
+        )  # fmt: skip
+        kt.sweep(
+            tdy, zfry, zfiy, ury, uiy, es, xis, f_old_y, f_pred_y, anry, aniy, wry, wiy, projy, rotated,
+            w2y[0], w2y[1], projy2,
+        )  # fmt: skip
         kt.compliance(tdz, es, xis, compz)
         kt.compliance(tdy, es, xis, compy)
+        if rotated:
+            kt.compliance(tdz, es, xis, compz2, True)
+            kt.compliance(tdy, es, xis, compy2, True)
         for w in range(W):
             xw = x1 - offset[w]
             for c in range(2):
                 rz[2 * w + c] = _interp_uniform(rough_s0, rough_ds, rough[c], xw)
                 rres[2 * w + c] = _interp_uniform(res_x0, res_dx, res_z[w, c], xw)
         # ---- contact quantities y = y_free + S_w·(F_w − F_w,pred) per wheelset: S_w its own compliance
-        # (wheelset and track), y_free its outputs with the rail at every force's prediction
+        # (wheelset and track), y_free its outputs with the rail at every force's prediction. Each
+        # contact p reads its frame (``contact_frame``): the rail along its normal n_p and tangent
+        # t_p, of the global loads (g_z, g_y) of force component j of contact q
         for w in range(W):
             for c in range(2):
                 p = 2 * w + c
@@ -284,13 +327,22 @@ def _run(
                 r4 = 4 * c
                 for j in range(6):
                     q = j // 3
-                    cz = compz[p, q] if j % 3 == 2 else 0.0
-                    cy = compy[p, q] if j % 3 == 1 else 0.0
-                    if j % 3 == 2 and q == c:
-                        cz -= rres[p]
+                    a = j % 3
+                    pq = 2 * w + q
+                    gz = 0.0
+                    gy = 0.0
+                    if a == 1:
+                        gz = sgp[pq]
+                        gy = cgp[pq]
+                    elif a == 2:
+                        gz = cgp[pq]
+                        gy = -sgp[pq]
+                    czu = compz[p, q] - rres[p] if q == c else compz[p, q]
+                    cn = cgp[p] * czu * gz - sgp[p] * compy2[p, q] * gy
+                    ct = cgp[p] * compy[p, q] * gy + sgp[p] * compz2[p, q] * gz
                     d, xi, et, ph = _quantities(
-                        Sw[w, base + 2, j], Sw[w, base + 3, j], Sw[w, base + 4, j], cz, cy, 0.0,
-                        Sw[w, i_yaw, j], V, 0.0, 0.0, 0.0,
+                        Sw[w, base + 2, j], Sw[w, base + 3, j], Sw[w, base + 4, j], cn, ct, 0.0,
+                        cgp[p] * Sw[w, i_yaw, j] - sgp[p] * Sw[w, i_spin, j], V, 0.0, 0.0, 0.0,
                     )  # fmt: skip
                     Sblk[w, r4, j] = d
                     Sblk[w, r4 + 1, j] = xi
@@ -300,12 +352,19 @@ def _run(
                 # (the implicit part S_w F adds it back at the solved forces)
                 tz = 0.0
                 ty = 0.0
+                tz2 = 0.0
+                ty2 = 0.0
                 for j in range(2):
-                    tz -= compz[p, j] * Fp[6 * w + 3 * j + 2]
-                    ty -= compy[p, j] * Fp[6 * w + 3 * j + 1]
+                    tz -= compz[p, j] * f_pred_z[2 * w + j]
+                    ty -= compy[p, j] * f_pred_y[2 * w + j]
+                    tz2 -= compz2[p, j] * f_pred_z[2 * w + j]
+                    ty2 -= compy2[p, j] * f_pred_y[2 * w + j]
+                rail_n = cgp[p] * (projz[p] + tz) - sgp[p] * (projy2[p] + ty2)
+                rail_t = cgp[p] * (projy[p] + ty) + sgp[p] * (projz2[p] + tz2)
                 d, xi, et, ph = _quantities(
-                    ywf[w, base + 2], ywf[w, base + 3], ywf[w, base + 4], projz[p] + tz, projy[p] + ty, rz[p],
-                    ywf[w, i_yaw], V, consts[p, XI0], eta0[w] + consts[p, ETA0C], consts[p, PHI0],
+                    ywf[w, base + 2], ywf[w, base + 3], ywf[w, base + 4], rail_n, rail_t, cgp[p] * rz[p],
+                    cgp[p] * ywf[w, i_yaw] - sgp[p] * ywf[w, i_spin], V, consts[p, XI0], eta0[w] + consts[p, ETA0C],
+                    consts[p, PHI0],
                 )  # fmt: skip
                 yf[4 * p] = d
                 yf[4 * p + 1] = xi
@@ -370,9 +429,7 @@ def _run(
             _wheelset_input(Bt, Fn, w, uw)
             for k in range(m):
                 Z[w, k] = Zf[w, k] + P2[w, k] * uw[w, k]
-        for p in range(nc):  # the next sweep forms the track input of these (``kernel_track``)
-            f_old_z[p] = Fn[3 * p + 2]
-            f_old_y[p] = Fn[3 * p + 1]
+        _track_loads(Fn, cgp, sgp, f_old_z, f_old_y)  # the next sweep forms their track input (``kernel_track``)
         for j in range(nf):
             F_prev[j] = F[j]
             F[j] = Fn[j]
@@ -448,6 +505,6 @@ def _run(
                         o_uw[ns, p, a] = o_w[ns, w, OUT_W * c + a]
                     o_ur[ns, p, 0] = 0.0
                     o_ur[ns, p, 1] = ury_s[p]
-                    o_ur[ns, p, 2] = urz_s[p] - rres[p] * Fn[3 * p + 2]
+                    o_ur[ns, p, 2] = urz_s[p] - rres[p] * f_old_z[p]
             ns += 1
     return 0, n_steps

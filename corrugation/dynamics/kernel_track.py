@@ -42,8 +42,10 @@ from .kernel import FAST
 #: C (n_elem, 3, 7) the step compliances (rails 00, 01, 11) as polynomials in ξ (ascending);
 #: R (n_h,) ±1 and sym (1 or 0): on a track symmetric about its centre line every mode is
 #: symmetric or antisymmetric, a(rail 1) = R a(rail 0), and the sweep reads one rail's
-#: coefficients only (half the memory traffic of the step's largest loop).
-TrackDir = namedtuple("TrackDir", "Er Ei Qr Qi P2r P2i Sr Si SP2r SP2i Ur Ui Ar Ai C R sym")
+#: coefficients only (half the memory traffic of the step's largest loop). S2r, S2i, C2: σ and the
+#: compliance table of the *other* output (velocity of the vertical direction, displacement of the
+#: lateral one), which a contact frame rotated by its contact angle reads too (``contact_frame``).
+TrackDir = namedtuple("TrackDir", "Er Ei Qr Qi P2r P2i Sr Si SP2r SP2i Ur Ui Ar Ai C R sym S2r S2i C2")
 
 #: a mode is taken as (anti)symmetric between the rails when its two rails' coefficient tables
 #: agree to this relative norm (the eigensolver's round-off is ~1e-8 on a symmetric track)
@@ -139,6 +141,7 @@ def track_dir(d, h: float, output: str) -> TrackDir:
     p12, p2 = h * (p1 - p2), h * p2
     su = d.output_ratio
     s = su if output == "u" else d.lam * su
+    s2 = d.lam * su if output == "u" else su
     R, err = rail_symmetry(d.beta)
     sym = err <= SYMMETRY_TOL
     # on a symmetric track every use of rail 1 sees exactly R · rail 0, the sweep's own rule
@@ -147,21 +150,26 @@ def track_dir(d, h: float, output: str) -> TrackDir:
     parts = []
     for a in (e, e * p2 + p12, p2, s, s * p2, su):
         parts += [np.real(a), np.imag(a)]
-    parts = _packed(parts + [R], n_pad)
+    parts = _packed(parts + [R, np.real(s2), np.imag(s2)], n_pad)
     Ar, Ai = _padded_table(beta.real, n_pad), _padded_table(beta.imag, n_pad)
-    return TrackDir(*parts[:12], Ar, Ai, compliance_table(beta, s * p2), parts[12], int(sym))
+    return TrackDir(
+        *parts[:12], Ar, Ai, compliance_table(beta, s * p2), parts[12], int(sym), parts[13], parts[14],
+        compliance_table(beta, s2 * p2),
+    )  # fmt: skip
 
 
 @njit(**FAST)
-def sweep(d, zfr, zfi, ur, ui, es, xis, f_old, f_pred, anr, ani, wr, wi, proj):
+def sweep(d, zfr, zfi, ur, ui, es, xis, f_old, f_pred, anr, ani, wr, wi, proj, two, w2r, w2i, proj2):
     """Coefficients at the new positions, free response and projections (module docstring).
     In: z_f (zfr, zfi) of the last step, overwritten by the new one; (anr, ani) the coefficients
     a_n of the last step's positions and f_old (2W,) [N] its accepted forces, from which the input
     u_n = −Σ a_n F_n is formed (to ur, ui) in the same pass that overwrites a with the new
     positions' (element and ξ per wheelset: es, xis); f_pred (2W,) [N]. Out: a (anr, ani)
-    (2W, n_h), proj (2W,) [m or m/s]; wr, wi work (n_h,)."""
+    (2W, n_h), proj (2W,) [m or m/s]; wr, wi work (n_h,). With ``two`` also the other output
+    (σ = ``S2r``, ``S2i``) to proj2 (2W,), w2r, w2i its work (n_h,); otherwise those are untouched."""
     Er, Ei, Qr, Qi, P2r, P2i, Sr, Si = d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7]
     Ar, Ai, R, sym = d[12], d[13], d[15], d[16] == 1
+    S2r, S2i = d[17], d[18]
     n = len(zfr)
     W = len(f_pred) // 2
     for w in range(W):
@@ -208,6 +216,11 @@ def sweep(d, zfr, zfi, ur, ui, es, xis, f_old, f_pred, anr, ani, wr, wi, proj):
         pi = fi + P2r[k] * wi[k] + P2i[k] * wr[k]
         wr[k] = Sr[k] * pr - Si[k] * pi
         wi[k] = Sr[k] * pi + Si[k] * pr
+        if two:
+            w2r[k] = S2r[k] * pr - S2i[k] * pi
+            w2i[k] = S2r[k] * pi + S2i[k] * pr
+    if two:
+        _project(anr, ani, w2r, w2i, R, sym, proj2)
     for w in range(W):
         p, q = 2 * w, 2 * w + 1
         s_p = 0.0
@@ -226,10 +239,32 @@ def sweep(d, zfr, zfi, ur, ui, es, xis, f_old, f_pred, anr, ani, wr, wi, proj):
 
 
 @njit(**FAST)
-def compliance(d, es, xis, comp):
+def _project(anr, ani, wr, wi, R, sym, proj):
+    """proj_p = Re Σ_k a_p,k (wr + i wi)_k for every contact p (2W,)."""
+    n = len(wr)
+    for w in range(len(proj) // 2):
+        p, q = 2 * w, 2 * w + 1
+        s_p = 0.0
+        s_q = 0.0
+        if sym:
+            for k in range(n):
+                v = anr[p, k] * wr[k] - ani[p, k] * wi[k]
+                s_p += v
+                s_q += R[k] * v
+        else:
+            for k in range(n):
+                s_p += anr[p, k] * wr[k] - ani[p, k] * wi[k]
+                s_q += anr[q, k] * wr[k] - ani[q, k] * wi[k]
+        proj[p] = s_p
+        proj[q] = s_q
+
+
+@njit(**FAST)
+def compliance(d, es, xis, comp, other=False):
     """comp (2W, 2): the step compliance of each contact with its own wheelset's two, from the
-    table (module docstring) at each wheelset's element and ξ."""
-    C = d[14]
+    table (module docstring) at each wheelset's element and ξ; ``other``: of the other output
+    (``S2r``, ``C2``)."""
+    C = d[19] if other else d[14]
     for w in range(len(es)):
         e = es[w]
         xi = xis[w]

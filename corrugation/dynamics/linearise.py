@@ -29,6 +29,7 @@ This module must not import ``corrugation.io``, ``corrugation.cli`` or ``corruga
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import casadi as ca
@@ -36,7 +37,8 @@ import numpy as np
 import scipy.linalg as sla
 
 from .assembly import N_OUT_PER_CONTACT, CoupledSystem
-from .contact_law import ETA0C, FIT, FIT_OF_INPUT, N_FILTERED, N_POLES, PHI0, TAU_UNIT, TRANSIENT, XI0, laws_for
+from .contact_frame import rail_normal, rail_tangent, spin_about_normal, track_loads
+from .contact_law import ETA0C, FIT, FIT_OF_INPUT, GAMMA, N_FILTERED, N_POLES, PHI0, TAU_UNIT, TRANSIENT, XI0, laws_for
 from .reference import n_filter_states
 from .run import filter_inputs, steady_loads
 from .stability import StabilityResult
@@ -131,14 +133,15 @@ def _rhs_expr(system: CoupledSystem, x_m: float, roughness_at_x, u, op: Operatin
     for c in range(2):
         b = N_OUT_PER_CONTACT * c
         k = cp.consts[c]
+        g = float(k[GAMMA])
         q = CA.contact_quantities(
             yw[b + 2],
             yw[b + 3],
             yw[b + 4],
-            ca.dot(ca.DM(sz[c]), ez),
-            ca.dot(ca.DM(sy[c]), vy),
-            rough[c],
-            yw[-1],
+            rail_normal(g, ca.dot(ca.DM(sy[c]), ey), ca.dot(ca.DM(sz[c]), ez)),
+            rail_tangent(g, ca.dot(ca.DM(sy[c]), vy), ca.dot(ca.DM(sz[c]), vz)),
+            rough[c] * math.cos(g),
+            spin_about_normal(g, yw[-2], yw[-1]),
             V,
             k[XI0],
             op.eta0 + k[ETA0C],
@@ -171,8 +174,9 @@ def _rhs_expr(system: CoupledSystem, x_m: float, roughness_at_x, u, op: Operatin
     Fv = ca.vertcat(*F)
     dX = ca.mtimes(ca.DM(w.A), X) + ca.mtimes(ca.DM(w.B), Fv) + ca.DM(op.b0)
     om_z, om_y = tp.omega[tp.idx_z], tp.omega[tp.idx_y]
-    gz = -ca.mtimes(ca.DM(sz.T), ca.vertcat(F[2], F[5]))
-    gy = -ca.mtimes(ca.DM(sy.T), ca.vertcat(F[1], F[4]))
+    fy_t, fz_t = track_loads(F, [float(g) for g in cp.consts[:, GAMMA]])
+    gz = -ca.mtimes(ca.DM(sz.T), ca.vertcat(*fz_t))
+    gy = -ca.mtimes(ca.DM(sy.T), ca.vertcat(*fy_t))
     az = gz - ca.mtimes(ca.DM(tp.D_z), vz) - ca.DM(om_z**2) * ez
     ay = gy - ca.mtimes(ca.DM(tp.D_y), vy) - ca.DM(om_y**2) * ey
     dlag = []

@@ -75,6 +75,13 @@ class OperatingParams:
       ``tangential_force_n`` [N] (the wheelset's total), in the same sign convention as the
       torque (on a symmetric wheelset the steady state of ``torque`` with T = F·r is the same);
       the creepage follows.
+
+    ``journal_loads_n`` (left, right) [N]: vertical loads on the two axle boxes in addition to the
+    vehicle's equal share of the axle load, + downwards (a curving solution's load transfer and
+    the vertical its contact forces carry, ``study.curve_setup``). ``yaw_moment_nm`` [N·m]: a
+    moment about +z on the wheelset, as opposite longitudinal forces at the axle boxes (the yaw
+    reaction of a curving solution's suspension, so that the pass's primary springs do not yaw the
+    wheelset a second time).
     """
 
     speed_m_s: float
@@ -84,6 +91,8 @@ class OperatingParams:
     creepage: float = 0.0
     tangential_force_n: float = 0.0
     drivetrain: bool = True
+    journal_loads_n: tuple[float, float] = (0.0, 0.0)
+    yaw_moment_nm: float = 0.0
 
     def __post_init__(self):
         if self.longitudinal not in LONGITUDINAL:
@@ -107,6 +116,10 @@ class PassSettings:
     contact, normal and tangential, on that gap, ``wear.local_exact``; slow, for short passes).
     ``track_damping``: ``"full"`` (the track's modal damping matrix, stepped in complex modes) or
     ``"diagonal"`` (its diagonal only, the classical modal-damping approximation).
+    ``contact_frame``: ``"normal"`` (each contact's forces and relative motion in its own frame,
+    the normal rotated by the contact angle, ``dynamics.contact_frame``) or ``"vertical"`` (the
+    normal vertical whatever the contact angle, the shortcut kept to measure what it costs; the
+    same on a contact of angle 0).
     """
 
     dt_s: float = 2.0e-5
@@ -122,3 +135,8 @@ class PassSettings:
     wear_strips: int = 15
     local_normal: str = "hertz"
     track_damping: str = "full"
+    contact_frame: str = "normal"
+
+    def __post_init__(self):
+        if self.contact_frame not in ("normal", "vertical"):
+            raise ValueError(f"contact_frame = {self.contact_frame!r}; expected 'normal' or 'vertical'")

@@ -20,9 +20,11 @@ from scipy.integrate import solve_ivp
 from ..errors import ModelError
 from ..roughness_profile import RoughnessProfile
 from .assembly import CoupledSystem
+from .contact_frame import rail_normal, rail_tangent, track_loads
 from .contact_law import (
     FIT,
     FIT_OF_INPUT,
+    GAMMA,
     N_FILTERED,
     N_POLES,
     TAU_UNIT,
@@ -63,6 +65,7 @@ class ReferenceODE:
         self.filtered = system.contact.consts[:, TRANSIENT] > 0.5
         self.fit_tau = FIT[list(FIT_OF_INPUT), 0]  # (N_FILTERED, N_POLES) τ_i of each input
         self.fit_c = FIT[list(FIT_OF_INPUT), 1]
+        self.gammas = tuple(float(g) for g in system.contact.consts[:, GAMMA])
 
     def initial_state(self) -> np.ndarray:
         ss = self.steady
@@ -100,7 +103,10 @@ class ReferenceODE:
         x = self.x0 + sys.speed_m_s * t
         sz = np.array([tp.tm.shape_at(x, r, "z")[tp.idx_z] for r in cp.rails])
         sy = np.array([tp.tm.shape_at(x, r, "y")[tp.idx_y] for r in cp.rails])
-        q = contact_quantities(sys, w.C @ X, sz @ ez, sy @ vy, roughness_at(self.rough, x), self.eta0)
+        g = self.gammas
+        rail_n = [rail_normal(g[c], sy[c] @ ey, sz[c] @ ez) for c in range(2)]
+        rail_vt = [rail_tangent(g[c], sy[c] @ vy, sz[c] @ vz) for c in range(2)]
+        q = contact_quantities(sys, w.C @ X, rail_n, rail_vt, roughness_at(self.rough, x), self.eta0)
         Fss = contact_law(sys, q)
         F = Fss.copy()
         if self.lagged:
@@ -119,8 +125,9 @@ class ReferenceODE:
         X, ez, vz, ey, vy, lag = self._split(u)
         F, Fss, q, sz, sy = self.forces(t, u)
         dX = w.A @ X + w.B @ F + self.b0
-        gz = -(sz.T @ F[[2, 5]])
-        gy = -(sy.T @ F[[1, 4]])
+        fy, fz = track_loads(F, self.gammas)
+        gz = -(sz.T @ fz)
+        gy = -(sy.T @ fy)
         az = gz - self.D_z @ vz - self.om_z**2 * ez
         ay = gy - self.D_y @ vy - self.om_y**2 * ey
         dlag = np.zeros(4)

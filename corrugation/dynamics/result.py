@@ -2,10 +2,12 @@
 
 Arrays are sampled every ``PassInfo.sample_every`` integrator steps; contact index 0/1 is
 the order of ``PassInfo.contacts`` (each contact names its wheel point and its rail).
-Units: SI. Forces are those **on the wheel** from the rail, in track axes (x forward, y left,
-z up); ``normal_force_n`` ≥ 0 (compression). Wheel/rail displacements are perturbations of
-the surface points at the contact (wheel: fixed spatial point of the Eulerian model; rail:
-the rail head under the moving contact), in metres.
+Units: SI. Forces are those **on the wheel** from the rail, in each contact's frame
+(``dynamics.contact_frame``: x forward, the tangent t = (0, cos γ, sin γ), the normal
+n = (0, −sin γ, cos γ) rotated by the contact angle γ; the track axes y left, z up at γ = 0):
+``fy_n`` is the lateral creep force along t, ``normal_force_n`` ≥ 0 (compression) along n. Wheel/rail
+displacements are perturbations of the surface points at the contact in track axes (wheel: fixed
+spatial point of the Eulerian model; rail: the rail head under the moving contact), in metres.
 """
 
 from __future__ import annotations
@@ -64,7 +66,7 @@ class PassResult:
     x_m: np.ndarray  # (n_t,) contact position along the track
     normal_force_n: np.ndarray  # (n_t, n_c)
     fx_n: np.ndarray  # (n_t, n_c) longitudinal creep force on the wheel
-    fy_n: np.ndarray  # (n_t, n_c) lateral creep force on the wheel
+    fy_n: np.ndarray  # (n_t, n_c) lateral creep force on the wheel (along the contact's tangent)
     mz_nm: np.ndarray  # (n_t, n_c) spin creep moment
     xi: np.ndarray  # (n_t, n_c) longitudinal creepage [-]
     eta: np.ndarray  # (n_t, n_c) lateral creepage [-]

@@ -65,7 +65,7 @@ def filter_inputs(system: CoupledSystem, ss, roughness_at_x) -> np.ndarray:
     """Inputs (N, ξ, η, φ) (2, N_FILTERED) of the contact law at the steady state ``ss``: the
     steady value of every input-filter state (``contact_law.TRANSIENT``)."""
     q = contact_quantities(
-        system, system.wheelset.C @ ss.X, ss.rail_z_m, np.zeros(2), np.asarray(roughness_at_x, float), ss.eta0
+        system, system.wheelset.C @ ss.X, ss.rail_n_m, np.zeros(2), np.asarray(roughness_at_x, float), ss.eta0
     )
     out = np.zeros((2, N_FILTERED))
     out[:, 0] = ss.F[[2, 5]]

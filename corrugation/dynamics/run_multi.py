@@ -18,7 +18,8 @@ from ..roughness_profile import RoughnessProfile
 from . import kernel_multi as km
 from . import kernel_track as kt
 from .checks import check_time_step
-from .contact_law import FIT, N_FILTERED, N_POLES
+from .contact_frame import to_global, track_loads
+from .contact_law import FIT, GAMMA, N_FILTERED, N_POLES
 from .discretise import conjugate_half, wheelset_discrete
 from .kernel import RoughnessArrays
 from .result import ContactInfo, PassInfo, PassResult
@@ -74,7 +75,8 @@ def joint_steady(vsys: VehicleSystem, x0: float, roughness: RoughnessProfile, to
             else:
                 change = np.inf
             states[w] = ss
-            etas[w] = -(sz.T @ ss.F[[2, 5]] + sy.T @ ss.F[[1, 4]]) / om2
+            fy, fz = track_loads(ss.F, s.contact.consts[:, GAMMA])
+            etas[w] = -(sz.T @ fz + sy.T @ fy) / om2
         if change <= tol or W == 1:
             return states, sum(etas)
     raise IntegrationError(
@@ -283,7 +285,8 @@ def _wheelset_chunk(vsys: VehicleSystem, o: km.MultiSamples, w: int) -> dict:
         "xi": o.creep[:, sl, 0],
         "eta": o.creep[:, sl, 1],
         "phi_1_m": o.creep[:, sl, 2],
-        "wheel_disp_m": o.uw[:, sl],
+        # the kernel's wheel rows are in the contact frames: the recorded displacement is global
+        "wheel_disp_m": to_global(o.uw[:, sl].reshape(len(o.t), 6), s.contact.consts[:, GAMMA]).reshape(-1, 2, 3),
         "rail_disp_m": o.ur[:, sl],
         "roughness_m": o.rough[:, sl],
         "q": _q_of(s, o.Z[:, w, : len(keep)]) if nw else np.zeros((len(o.t), 0)),

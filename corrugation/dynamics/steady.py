@@ -22,6 +22,7 @@ creepage of the two contacts" (the spin rate is free in the pass and keeps this 
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -29,7 +30,8 @@ from scipy.optimize import fsolve
 
 from ..errors import IntegrationError
 from .assembly import N_OUT_PER_CONTACT, CoupledSystem, axle_torque_nm
-from .contact_law import ETA0C, FX_MODE, FX_SET, GAB_UNIT, MU, PHI0, XI0, contact_forces
+from .contact_frame import rail_normal, rotation, spin_about_normal, track_loads
+from .contact_law import ETA0C, FX_MODE, FX_SET, GAB_UNIT, GAMMA, HERTZ_C, MU, PHI0, XI0, contact_forces
 from .contact_law import contact_quantities as _quantities
 
 
@@ -41,9 +43,14 @@ class SteadyState:
     eta0: float  # lateral creepage offset (angle of attack) [-]
     spring_offset: np.ndarray  # (n,) constant load making the centred springs force-free here
     penetration_m: np.ndarray
-    rail_z_m: np.ndarray  # (2,) rail deflection under each wheel
-    wheel_z_m: np.ndarray  # (2,) wheel surface vertical displacement at the contacts
+    rail_z_m: np.ndarray  # (2,) rail vertical deflection under each wheel
+    wheel_z_m: np.ndarray  # (2,) wheel surface displacement along each contact's normal (vertical at γ = 0)
     axle_torque_nm: float = 0.0  # torque the contacts' longitudinal forces balance, r Σ fx [N·m]
+    rail_n_m: np.ndarray = None  # (2,) rail displacement along each contact's normal (= rail_z_m at γ = 0)
+
+    def __post_init__(self):
+        if self.rail_n_m is None:
+            object.__setattr__(self, "rail_n_m", np.asarray(self.rail_z_m, dtype=float).copy())
 
 
 def track_shapes(system: CoupledSystem, x: float):
@@ -56,16 +63,23 @@ def track_shapes(system: CoupledSystem, x: float):
     return sz, sy
 
 
-def contact_quantities(system: CoupledSystem, yw, wz, vy, rough, eta0=0.0) -> np.ndarray:
-    """(δ, ξ, η, φ) per contact (2, 4), as in the kernel (``contact_law.contact_quantities``)."""
+def contact_quantities(system: CoupledSystem, yw, rail_n, rail_vt, rough, eta0=0.0) -> np.ndarray:
+    """(δ, ξ, η, φ) per contact (2, 4), as in the kernel (``contact_law.contact_quantities``).
+
+    ``yw``: the wheelset outputs (contact rows in the contact frames, then δΩ, yaw rate); rail_n
+    (2,) [m] the rails' displacement along each contact's normal, rail_vt (2,) [m/s] their
+    velocity along its tangent (``contact_frame.rail_normal`` / ``rail_tangent``); rough (2,) [m]
+    the vertical roughness under the contacts."""
     V = system.speed_m_s
     out = np.zeros((2, 4))
     for c in range(2):
         b = N_OUT_PER_CONTACT * c
         k = system.contact.consts[c]
+        g = k[GAMMA]
         out[c] = _quantities(
-            yw[b + 2], yw[b + 3], yw[b + 4], wz[c], vy[c], rough[c], yw[-1], V, k[XI0], eta0 + k[ETA0C], k[PHI0]
-        )
+            yw[b + 2], yw[b + 3], yw[b + 4], rail_n[c], rail_vt[c], rough[c] * math.cos(g),
+            spin_about_normal(g, yw[-2], yw[-1]), V, k[XI0], eta0 + k[ETA0C], k[PHI0],
+        )  # fmt: skip
     return out
 
 
@@ -118,6 +132,7 @@ def steady_state(
     om2 = np.maximum(tp.omega**2, 1e-12)
     q_load = system.vehicle.axle_load_n / 2
     offset = np.zeros(2) if rail_offset_m is None else np.asarray(rail_offset_m, dtype=float)
+    gammas = tuple(float(g) for g in system.contact.consts[:, GAMMA])
 
     def states(F, qs_dot, qz, qr):
         q = np.zeros(n)
@@ -126,17 +141,42 @@ def steady_state(
         q_dot[s] = qs_dot
         rhs = (Bd @ F + bd - Vd @ q_dot - K0 @ q)[R]
         q[R] = np.linalg.solve(KRR, rhs)
-        eta = -(sz.T @ F[[2, 5]] + sy.T @ F[[1, 4]]) / om2
-        wz = sz @ eta - res * F[[2, 5]] + offset
-        return q, q_dot, eta, wz
+        fy, fz = track_loads(F, gammas)
+        eta = -(sz.T @ fz + sy.T @ fy) / om2
+        wz = sz @ eta - res * fz + offset
+        rail_n = np.array([rail_normal(g, wy_c, wz_c) for g, wy_c, wz_c in zip(gammas, sy @ eta, wz)])
+        return q, q_dot, eta, wz, rail_n
 
     def unpack(u):
         return u[:6] * q_load, u[6], u[7] * 1e-3, u[8] * 1e-3, u[9] * 1e-3
 
-    def residual(u):
+    def quantities_of(u):
         F, qs_dot, eta0, qz, qr = unpack(u)
-        q, q_dot, eta, wz = states(F, qs_dot, qz, qr)
-        quant = contact_quantities(system, w.C @ full_state(q, q_dot), wz, np.zeros(2), roughness_at_x, eta0)
+        q, q_dot, eta, wz, rail_n = states(F, qs_dot, qz, qr)
+        quant = contact_quantities(system, w.C @ full_state(q, q_dot), rail_n, np.zeros(2), roughness_at_x, eta0)
+        return F, q, q_dot, quant
+
+    def seat(u):
+        """u with the rigid vertical and roll (u[8], u[9]) that give each contact its Hertz approach
+        at u's normal forces: the penetrations are linear in them at fixed forces, so one solve."""
+        target = np.array(
+            [
+                (max(u[3 * c + 2] * q_load, 1e-3 * q_load) / system.contact.consts[c, HERTZ_C]) ** (2 / 3)
+                for c in range(2)
+            ]
+        )
+        d0 = quantities_of(u)[3][:, 0]
+        J = np.zeros((2, 2))
+        for i in range(2):
+            du = u.copy()
+            du[8 + i] += 1.0
+            J[:, i] = quantities_of(du)[3][:, 0] - d0
+        out = u.copy()
+        out[8:10] += np.linalg.solve(J, target - d0)
+        return out
+
+    def residual(u):
+        F, q, q_dot, quant = quantities_of(u)
         r_law = (contact_law(system, quant) - F) / q_load
         bal = (Bd @ F + bd - Vd @ q_dot - K0 @ q)[[s, iz, ir, iy]]
         scale = np.abs(Bd[[s, iz, ir, iy]]).max(axis=1) * q_load + 1e-30
@@ -159,14 +199,21 @@ def steady_state(
     # vertical start: sink the wheelset by the rail deflection + Hertz approach at the static load
     m0 = system.contact.models[0]
     delta0 = (q_load / m0.hertz_constant_n_m1_5) ** (2 / 3)
-    phi_z = w.C[2, :nq][list(w.q_index).index(iz)] if iz in w.q_index else 1.0
+    # the vertical of contact 0's frame rows (u_t, u_n): e_z = sin γ e_t + cos γ e_n
+    row_z = math.sin(gammas[0]) * w.C[1, :nq] + math.cos(gammas[0]) * w.C[2, :nq]
+    phi_z = row_z[list(w.q_index).index(iz)] if iz in w.q_index else 1.0
     rail0 = float(np.mean(sz @ (-(sz.T @ np.full(2, q_load)) / om2) + offset))
     qz0 = (rail0 - delta0) / phi_z
-    u0 = np.array([fx0, fy0, q_load, fx0, fy0, q_load]) / q_load
+    # the start forces (fx0, fy0, Q) of each wheel in its contact frame
+    u0 = np.concatenate([rotation(g) @ np.array([fx0, fy0, q_load]) for g in gammas]) / q_load
     if mode == "creepage":
         fx0 = contact_forces(law_consts[0], delta0, system.operating.creepage, 0.0, law_consts[0, PHI0])[0]
         u0[[0, 3]] = fx0 / q_load
     u0 = np.concatenate([u0, [qs_target, 0.0, qz0 * 1e3, 0.0]])
+    if any(g != 0.0 for g in gammas):
+        # a tilted normal also sees the rail's lateral deflection under the start forces, which
+        # can open a contact at the vertical start: seat both wheels on their rails first
+        u0 = seat(u0)
     if frictionless(system):
         # spin rate and angle of attack stay 0; solve forces and the rigid z/roll only
         free = np.array([0, 1, 2, 3, 4, 5, 8, 9])
@@ -189,10 +236,10 @@ def steady_state(
             "lateral force may exceed the adhesion limit μN"
         )
     F, qs_dot, eta0, qz, qr = unpack(sol)
-    q, q_dot, eta, wz = states(F, qs_dot, qz, qr)
+    q, q_dot, eta, wz, rail_n = states(F, qs_dot, qz, qr)
     X = full_state(q, q_dot)
     yw = w.C @ X
-    quant = contact_quantities(system, yw, wz, np.zeros(2), roughness_at_x, eta0)
+    quant = contact_quantities(system, yw, rail_n, np.zeros(2), roughness_at_x, eta0)
     eta2 = np.zeros((len(eta), 2))
     eta2[:, 0] = eta
     return SteadyState(
@@ -205,4 +252,5 @@ def steady_state(
         wz,
         np.array([yw[2], yw[N_OUT_PER_CONTACT + 2]]),
         axle_torque_nm=float(r_c * (F[0] + F[3])),
+        rail_n_m=rail_n,
     )

@@ -182,7 +182,7 @@ def build_vehicle_system(
     :class:`FramePart` objects (``FramePart.wheelsets`` = indices here); wheelsets of no frame
     hang on a fixed frame."""
     from . import contact_law as col
-    from .assembly import assign_rails, build_contact_part, build_track_part, build_wheelset_part
+    from .assembly import assign_rails, build_contact_part, build_track_part, build_wheelset_part, frame_gammas
 
     W = len(wheelsets)
     speeds = {op.speed_m_s for op in operatings}
@@ -200,10 +200,11 @@ def build_vehicle_system(
             tpart = build_track_part(
                 tm, rails, x_range, settings.static_correction, settings.lateral, settings.track_damping
             )
-        wpart = build_wheelset_part(wheelsets[w], cn, vehicles[w], operatings[w], settings)
+        gammas = frame_gammas(contact_models[w], settings)
+        wpart = build_wheelset_part(wheelsets[w], cn, vehicles[w], operatings[w], settings, gammas)
         pts = np.array([wpart.ws.contact_points[n].xyz for n in cn])
         r = float(np.mean([wpart.ws.contact_points[n].r for n in cn]))
-        cpart = build_contact_part(contact_models[w], cn, rails, pts, operatings[w].speed_m_s, r)
+        cpart = build_contact_part(contact_models[w], cn, rails, pts, operatings[w].speed_m_s, r, gammas)
         if operatings[w].longitudinal == "force":
             cpart.consts[:, col.FX_MODE] = 1.0
             cpart.consts[:, col.FX_SET] = operatings[w].tangential_force_n / 2.0

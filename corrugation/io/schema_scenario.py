@@ -109,6 +109,12 @@ class PassSchema(StrictModel):
         description="track modal damping: full (the modal damping matrix of the pads and ballast) or diagonal "
         "(its diagonal only, the classical approximation, 5–20 % off the point receptance)",
     )
+    contact_frame: Literal["normal", "vertical"] = Field(
+        default="normal",
+        description="normal: each contact's forces and motion in its own frame, the normal rotated by the "
+        "contact angle (flange contact of a curve); vertical: the normal vertical whatever the angle (the "
+        "shortcut, to compare)",
+    )
 
     @model_validator(mode="after")
     def _local_normal_needs_local_wear(self):

@@ -9,7 +9,13 @@ give the pass per side (left = high rail, right = low rail):
   coefficients; the contact config keeps friction, creep law, lag and patch filter);
 * the constant columns of the contact law: ``PHI0`` the curving spin −sin γ / r − cos γ / R, ``XI0`` and
   ``ETA0C`` the curving creepages (longitudinal; lateral in the contact plane);
-* the lateral force on the wheelset that the steady lateral creep forces carry (``lateral_force_n``).
+* the loads on the wheelset's axle boxes (:meth:`CurveSetup.pass_loads`). With the contact frames
+  rotated by the contact angles (``pass.contact_frame: normal``, the default) the lateral force is
+  what all the curving's contact forces carry laterally (the flange's normal force among them), and
+  vertical loads on the two axle boxes make the pass's vertical and roll balance carry the curving's
+  vertical contact forces per side (its load transfer and its cant's share of the axle load): the
+  pass starts from the curving's forces. With ``vertical`` frames (the shortcut) only the lateral
+  creep forces are carried laterally and the axle boxes share the axle load equally, as before.
 
 The pass's steady state then solves its spin and lateral offset η0 with these offsets: where its normal
 loads equal the curving's, it reproduces the curving creepages (η0 = 0, no spin change); otherwise the
@@ -55,7 +61,7 @@ class CurveSetup:
     result: CurvingResult
     wheelset_index: int
     contacts: tuple[ContactState, ContactState]
-    lateral_force_n: float
+    lateral_force_n: float  # what the picked contacts' lateral creep forces carry (the vertical-frame pass)
 
     @property
     def wheelset(self):
@@ -89,6 +95,36 @@ class CurveSetup:
             "contacts": {
                 side: {k: float(getattr(c, k)) for k in keys} for side, c in zip(("left", "right"), self.contacts)
             },
+        }
+
+    def pass_loads(self, contact_frame: str, points_yz, journal_half_span_m: float, axle_load_n: float) -> dict:
+        """``OperatingParams`` fields of the pass's axle-box loads (``lateral_force_n``,
+        ``journal_loads_n``) for its ``contact_frame`` (module docstring). ``points_yz`` (2, 2) [m]:
+        the pass's (left, right) wheel contact points (y, z) about the axle centre;
+        ``journal_half_span_m`` [m]; ``axle_load_n`` the vehicle's axle load [N].
+
+        The wheelset's static balance with the curving's global contact forces (f_y, f_z) at those
+        points, lateral force H and loads P_j at the axle boxes (on the axis at y = ±y_j)::
+
+            Σ f_y + H = 0,   P_l + P_r = Σ f_z − axle load,   y_j (P_l − P_r) = Σ (y_c f_z − z_c f_y)
+
+        and a yaw moment M = Σ y_c f_x (the suspension's yaw reaction at the curving's angle of
+        attack, which ``ETA0C`` carries: without it the pass's primary springs would yaw the
+        wheelset a second time under the unequal longitudinal forces)."""
+        if contact_frame == "vertical":
+            return {"lateral_force_n": self.lateral_force_n, "journal_loads_n": (0.0, 0.0), "yaw_moment_nm": 0.0}
+        fy = [c.fy_track_n for c in self.contacts]
+        fz = [c.fz_track_n for c in self.contacts]
+        moment = sum(p[0] * z - p[1] * y for p, y, z in zip(points_yz, fy, fz))
+        total = sum(fz) - axle_load_n
+        diff = moment / journal_half_span_m
+        # the yaw moment of the longitudinal forces at the contacts (x_c = 0 in the pass), which the
+        # curving's suspension carries at its angle of attack (already in ETA0C)
+        yaw = sum(p[0] * c.fx_n for p, c in zip(points_yz, self.contacts))
+        return {
+            "lateral_force_n": -float(sum(fy)),
+            "journal_loads_n": (0.5 * (total + diff), 0.5 * (total - diff)),
+            "yaw_moment_nm": float(yaw),
         }
 
     def contact_models(self, params: ContactParams) -> tuple[ContactModel, ContactModel]:

@@ -13,7 +13,7 @@ import numpy as np
 
 from ..contact.model import ContactModel
 from ..contact.params import ContactParams
-from ..dynamics.assembly import CoupledSystem, build_coupled
+from ..dynamics.assembly import CoupledSystem, assign_rails, build_coupled
 from ..dynamics.params import OperatingParams, PassSettings, VehicleParams
 from ..errors import ConfigError
 from ..growth import roughness as rough_mod
@@ -97,6 +97,7 @@ class ScenarioModels:
             wear_strips=ps.wear_strips,
             local_normal=ps.local_normal,
             track_damping=ps.track_damping,
+            contact_frame=ps.contact_frame,
         )
 
     def run_range(self, speed_m_s: float) -> tuple[float, float]:
@@ -180,7 +181,14 @@ class ScenarioModels:
             cms = (ContactModel(self.contact_params), ContactModel(self.contact_params))
         else:
             cms = curve.contact_models(self.contact_params)
-            op = replace(op, lateral_force_n=curve.lateral_force_n)
+            ws = self.wheelset
+            pts = [ws.contact_points[n].xyz[1:] for n in assign_rails(ws)[0]]
+            op = replace(
+                op,
+                **curve.pass_loads(
+                    self.settings().contact_frame, pts, self.vehicle.journal_half_span_m, self.vehicle.axle_load_n
+                ),
+            )
         system = build_coupled(
             self.wheelset, self.track, cms, self.vehicle, op, self.settings(), (x0 - 0.05, x1 + 0.05)
         )

@@ -72,7 +72,7 @@ def _sweep(td, n, es, xis, f):
     for p in range(len(f)):  # the last step's coefficients, a bay further on (as run_multi starts)
         kt.coefficients(td, p % 2, es[p // 2] - 1, xis[p // 2], anr, ani, p)
     proj = np.empty(len(f))
-    kt.sweep(td, zfr, zfi, ur, ui, es, xis, 0.9 * f, f, anr, ani, wr, wi, proj)
+    kt.sweep(td, zfr, zfi, ur, ui, es, xis, 0.9 * f, f, anr, ani, wr, wi, proj, False, wr, wi, proj)
     kt.input_sum(td, anr, ani, f, ur, ui)
     outs = np.empty(len(f))
     kt.outputs(td, td.Ur, td.Ui, anr, ani, zfr, zfi, ur, ui, outs)
@@ -89,6 +89,32 @@ def test_symmetric_path_equals_general_path(part):
     b = _sweep(general, len(td.Er), es, xis, f)
     for x, y in zip(a, b):
         np.testing.assert_allclose(x, y, rtol=1e-12, atol=1e-12 * np.max(np.abs(y)))
+
+
+def test_other_output_equals_the_other_directions_table(part):
+    """A rotated contact frame reads the other output of each direction (``S2``, ``C2``: velocity of
+    a displacement table and vice versa): the sweep's second projection and compliance must equal
+    the first ones of the table built for that output, on the same state and forces."""
+    d = part.cz
+    es, xis = np.array([5, 17]), np.array([0.3, 0.8])
+    f = np.array([7.1e4, 6.9e4, 7.0e4, 7.2e4])
+    for out, other in (("u", "v"), ("v", "u")):
+        ta, tb = kt.track_dir(d, H_S, out), kt.track_dir(d, H_S, other)
+        n = len(ta.Er)
+        res = []
+        for td, two in ((ta, True), (tb, False)):
+            zfr, zfi, anr, ani, wr, wi, ur, ui = kt.empty_work(len(f), n)
+            zfr[:], zfi[:] = np.random.default_rng(3).normal(size=(2, n)) * 1e-6
+            for p in range(len(f)):
+                kt.coefficients(td, p % 2, es[p // 2] - 1, xis[p // 2], anr, ani, p)
+            proj, proj2 = np.empty(len(f)), np.full(len(f), np.nan)
+            w2r, w2i = np.zeros(n), np.zeros(n)
+            kt.sweep(td, zfr, zfi, ur, ui, es, xis, 0.9 * f, f, anr, ani, wr, wi, proj, two, w2r, w2i, proj2)
+            comp = np.empty((len(f), 2))
+            kt.compliance(td, es, xis, comp, two)
+            res.append((proj2 if two else proj, comp))
+        np.testing.assert_allclose(res[0][0], res[1][0], rtol=1e-12, atol=1e-14 * np.max(np.abs(res[1][0])))
+        np.testing.assert_allclose(res[0][1], res[1][1], rtol=1e-12)
 
 
 def test_compliance_table_equals_mode_sum(part):

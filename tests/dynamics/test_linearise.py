@@ -25,6 +25,7 @@ from corrugation.io.schema_contact import load_contact
 from corrugation.io.schema_track import load_track
 from corrugation.io.schema_wheelset import load_wheelset
 from corrugation.roughness_profile import RoughnessProfile
+from corrugation.study.curve_setup import FixedContactPoint
 from corrugation.track.assembly import build_track_fe
 from corrugation.track.modal import build_modal_model
 from corrugation.wheelset.build import build_wheelset
@@ -124,13 +125,29 @@ def exact_fit(parts):
     return system, rough, x0, linearise(system, x0, roughness_at(rough, x0))
 
 
-@pytest.mark.parametrize("case", ["standard", "exact_fit"])
+@pytest.fixture(scope="module")
+def tilted(parts):
+    """As ``standard`` with the contact frames rotated by contact angles 0.6 rad (left, a flange-like
+    contact) and −0.05 rad (right, ``dynamics.contact_frame``): the rails' lateral and vertical
+    motion both enter every contact."""
+    ws, tm, cms, x0 = parts
+    tilted_cms = tuple(
+        ContactModel(m.params, geometry=FixedContactPoint(dataclasses.replace(m.point, contact_angle_rad=g)))
+        for m, g in zip(cms, (0.6, -0.05))
+    )
+    system = _system((ws, tm, tilted_cms, x0))
+    rough = RoughnessProfile.sinusoid(0.0, 40.0, 0.0005, 0.05, 10e-6)
+    return system, rough, x0, linearise(system, x0, roughness_at(rough, x0))
+
+
+@pytest.mark.parametrize("case", ["standard", "exact_fit", "tilted"])
 def test_jacobian_equals_central_differences_of_reference_ode(case, request):
     """Reference: central differences of ``ReferenceODE.__call__`` (x0 = the frozen position, t = 0,
     so the shapes are those at x). Step 1e-6 of each state's scale: truncation O(h²) ~1e-12 and
     round-off ε/h ~1e-10 relative, so 1e-6 is a safe bound while a wrong term (sign, factor,
     missing convective term, lag or input filter) would show at O(1). Both non-steady models:
-    the creep lag and the input filters of the exact-theory fit (24 more states)."""
+    the creep lag and the input filters of the exact-theory fit (24 more states); and contact frames
+    tilted by their contact angles."""
     system, rough, x0, lin = request.getfixturevalue(case)
     if case == "exact_fit":
         assert len(lin.u0) == len(request.getfixturevalue("standard")[3].u0) + 24

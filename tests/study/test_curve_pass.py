@@ -45,27 +45,61 @@ def test_pass_contacts_take_the_curving_geometry_and_creepages(models):
         fx, fy, n, _ = col.contact_forces(row, delta, c.xi, c.eta, c.phi_1_m)
         assert n == pytest.approx(c.normal_force_n, rel=1e-9)
         assert fx == pytest.approx(c.fx_n, rel=1e-3) and fy == pytest.approx(c.ft_n, rel=1e-3)
-    assert system.operating.lateral_force_n == pytest.approx(-(hi.ft_n + lo.ft_n))
+    # the contact frames are the curving's (contact_frame: normal), the axle boxes carry what all the
+    # curving's contact forces carry laterally, the flange's normal force among them
+    np.testing.assert_array_equal(k[:, col.GAMMA], [hi.gamma_rad, lo.gamma_rad])
+    assert system.operating.lateral_force_n == pytest.approx(-(hi.fy_track_n + lo.fy_track_n))
 
 
-def test_pass_steady_state_keeps_the_curving_creepage_differences(models):
-    """Steady state of the pass (rigid wheelset) at its start: ξ_high − ξ_low and η_high − η_low equal the
-    curving's, the spin creepages are PHI0. Tolerance 1e-9 absolute (round-off of the steady solve): the rigid
-    wheelset's spin and lateral offset η0 add the same creepage to both contacts. (The flexible wheelset adds
-    its Eulerian surface velocity Ω ∂Φ/∂θ q of the static deformation, different at each wheel under the large
-    lateral loads: measured 8e-6 on ξ_high − ξ_low and 2e-4 on η_high − η_low for this scenario.)
-    The common parts move because the pass's normal loads differ from the curving's: its lateral force acts at
-    the wheelset centre, not at the rail as the flange force does, and its roll moment shifts load between the
-    wheels; |η0| stays below a quarter of the curving η (measured η0 ≈ −1e-3 against −8e-3 and −6e-3)."""
+def test_pass_steady_state_carries_the_curving_contact_forces(models):
+    """The pass's steady state (rigid wheelset, contact frames rotated by the contact angles) against
+    the quasi-static curving solution, an independent solver on the S1002/60E1 profile geometry
+    with its own wheelset equilibrium: with the curving's lateral force and load transfer at the
+    axle boxes (``CurveSetup.pass_loads``) the normal forces agree to 0.1 % (measured 0.017 % high,
+    0.0002 % low) and the lateral creep forces to 0.5 % (0.05 %, 0.12 %). The longitudinal forces to
+    3 % (measured 1.4 % on the high rail): the curving balances the braking torque with each
+    contact's own rolling radius (the flange contact's is larger), the pass at the wheelset's
+    nominal radius. With vertical normals (the shortcut) the pass put 48 and 72 kN on the wheels
+    instead of 62 and 58 kN."""
     cs = models.curve_setup()
     system, x0 = models.pass_system()
     ss = steady_state(system, x0, np.zeros(2))
-    q = contact_quantities(system, system.wheelset.C @ ss.X, ss.rail_z_m, np.zeros(2), np.zeros(2), ss.eta0)
+    q = contact_quantities(system, system.wheelset.C @ ss.X, ss.rail_n_m, np.zeros(2), np.zeros(2), ss.eta0)
+    for c, cc in enumerate(cs.contacts):
+        assert ss.F[3 * c + 2] == pytest.approx(cc.normal_force_n, rel=1e-3)
+        assert ss.F[3 * c + 1] == pytest.approx(cc.ft_n, rel=5e-3)
+        assert ss.F[3 * c] == pytest.approx(cc.fx_n, rel=3e-2)
+        # and so the creepages: η to 1 % (measured 0.13 %, 0.18 %), ξ to 3 % (1.3 %, 0.36 %: the radii)
+        assert q[c, 2] == pytest.approx(cc.eta, rel=1e-2)
+        assert q[c, 1] == pytest.approx(cc.xi, rel=3e-2)
+
+
+def test_pass_steady_state_keeps_the_curving_creepage_differences(models):
+    """Steady state of the pass (rigid wheelset) at its start: ξ_high − ξ_low equals the curving's, and each
+    contact's η and φ are the curving's plus what the pass's own rigid motion adds in that contact's frame:
+    η = ETA0C + η0 + v_t/V (v_t the Eulerian material velocity along the contact's tangent), φ = PHI0 +
+    (cos γ ψ̇ − sin γ δΩ)/V. Tolerance 1e-9 (round-off of the steady solve).
+    The curving's suspension yaw reaction is applied at the axle boxes (``CurveSetup.pass_loads``), so the pass's
+    primary springs do not yaw the wheelset a second time under the unequal longitudinal forces (which the
+    curving's angle of attack in ETA0C already answers): the material velocity of what static yaw remains is
+    v_t/V = 1.6e-6 and 2.1e-6 at the two contacts (9.6e-4 without that moment), η0 = 9e-6 against η = −8.2e-3
+    and −6.3e-3 (−7.9e-4 without). Bounds: |v_t|/V < 1e-5, |η0| < 0.01 |η|."""
+    cs = models.curve_setup()
+    system, x0 = models.pass_system()
+    ss = steady_state(system, x0, np.zeros(2))
+    yw = system.wheelset.C @ ss.X
+    q = contact_quantities(system, yw, ss.rail_n_m, np.zeros(2), np.zeros(2), ss.eta0)
+    V = system.speed_m_s
     hi, lo = cs.contacts
     assert q[0, 1] - q[1, 1] == pytest.approx(hi.xi - lo.xi, abs=1e-9)
-    assert q[0, 2] - q[1, 2] == pytest.approx(hi.eta - lo.eta, abs=1e-9)
-    assert q[0, 3] == pytest.approx(hi.phi_1_m, rel=1e-9) and q[1, 3] == pytest.approx(lo.phi_1_m, rel=1e-9)
-    assert abs(ss.eta0) < 0.25 * abs(hi.eta)
+    for c, cc in enumerate((hi, lo)):
+        vt = yw[6 * c + 4] / V
+        assert q[c, 2] == pytest.approx(cc.eta + ss.eta0 + vt, abs=1e-9)
+        assert abs(vt) < 1e-5
+        g = cc.gamma_rad
+        spin = (np.cos(g) * yw[-1] - np.sin(g) * yw[-2]) / V
+        assert q[c, 3] == pytest.approx(cc.phi_1_m + spin, abs=1e-9)
+    assert abs(ss.eta0) < 0.01 * abs(hi.eta)
 
 
 def test_curve_scenario_errors(tmp_path):

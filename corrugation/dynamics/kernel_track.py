@@ -42,9 +42,10 @@ from .kernel import FAST
 #: C (n_elem, 3, 7) the step compliances (rails 00, 01, 11) as polynomials in ξ (ascending);
 #: R (n_h,) ±1 and sym (1 or 0): on a track symmetric about its centre line every mode is
 #: symmetric or antisymmetric, a(rail 1) = R a(rail 0), and the sweep reads one rail's
-#: coefficients only (half the memory traffic of the step's largest loop). S2r, S2i, C2: σ and the
-#: compliance table of the *other* output (velocity of the vertical direction, displacement of the
-#: lateral one), which a contact frame rotated by its contact angle reads too (``contact_frame``).
+#: coefficients only (half the memory traffic of the step's largest loop). S2r, S2i: the ratio σ₂/σ
+#: of the *other* output's σ₂ (velocity of the vertical direction, displacement of the lateral one)
+#: to σ (0 where σ = 0), C2 its compliance table: a contact frame rotated by its contact angle
+#: reads both outputs (``contact_frame``, :func:`other_outputs`).
 TrackDir = namedtuple("TrackDir", "Er Ei Qr Qi P2r P2i Sr Si SP2r SP2i Ur Ui Ar Ai C R sym S2r S2i C2")
 
 #: a mode is taken as (anti)symmetric between the rails when its two rails' coefficient tables
@@ -142,6 +143,7 @@ def track_dir(d, h: float, output: str) -> TrackDir:
     su = d.output_ratio
     s = su if output == "u" else d.lam * su
     s2 = d.lam * su if output == "u" else su
+    ratio = np.divide(s2, s, out=np.zeros_like(s2), where=np.abs(s) > 0)
     R, err = rail_symmetry(d.beta)
     sym = err <= SYMMETRY_TOL
     # on a symmetric track every use of rail 1 sees exactly R · rail 0, the sweep's own rule
@@ -150,7 +152,7 @@ def track_dir(d, h: float, output: str) -> TrackDir:
     parts = []
     for a in (e, e * p2 + p12, p2, s, s * p2, su):
         parts += [np.real(a), np.imag(a)]
-    parts = _packed(parts + [R, np.real(s2), np.imag(s2)], n_pad)
+    parts = _packed(parts + [R, np.real(ratio), np.imag(ratio)], n_pad)
     Ar, Ai = _padded_table(beta.real, n_pad), _padded_table(beta.imag, n_pad)
     return TrackDir(
         *parts[:12], Ar, Ai, compliance_table(beta, s * p2), parts[12], int(sym), parts[13], parts[14],
@@ -159,17 +161,16 @@ def track_dir(d, h: float, output: str) -> TrackDir:
 
 
 @njit(**FAST)
-def sweep(d, zfr, zfi, ur, ui, es, xis, f_old, f_pred, anr, ani, wr, wi, proj, two, w2r, w2i, proj2):
+def sweep(d, zfr, zfi, ur, ui, es, xis, f_old, f_pred, anr, ani, wr, wi, proj):
     """Coefficients at the new positions, free response and projections (module docstring).
     In: z_f (zfr, zfi) of the last step, overwritten by the new one; (anr, ani) the coefficients
     a_n of the last step's positions and f_old (2W,) [N] its accepted forces, from which the input
     u_n = −Σ a_n F_n is formed (to ur, ui) in the same pass that overwrites a with the new
     positions' (element and ξ per wheelset: es, xis); f_pred (2W,) [N]. Out: a (anr, ani)
-    (2W, n_h), proj (2W,) [m or m/s]; wr, wi work (n_h,). With ``two`` also the other output
-    (σ = ``S2r``, ``S2i``) to proj2 (2W,), w2r, w2i its work (n_h,); otherwise those are untouched."""
+    (2W, n_h), proj (2W,) [m or m/s]; wr, wi (n_h,) σ (z_f + hφ2 u_pred) (:func:`other_outputs`
+    reads them)."""
     Er, Ei, Qr, Qi, P2r, P2i, Sr, Si = d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7]
     Ar, Ai, R, sym = d[12], d[13], d[15], d[16] == 1
-    S2r, S2i = d[17], d[18]
     n = len(zfr)
     W = len(f_pred) // 2
     for w in range(W):
@@ -216,11 +217,6 @@ def sweep(d, zfr, zfi, ur, ui, es, xis, f_old, f_pred, anr, ani, wr, wi, proj, t
         pi = fi + P2r[k] * wi[k] + P2i[k] * wr[k]
         wr[k] = Sr[k] * pr - Si[k] * pi
         wi[k] = Sr[k] * pi + Si[k] * pr
-        if two:
-            w2r[k] = S2r[k] * pr - S2i[k] * pi
-            w2i[k] = S2r[k] * pi + S2i[k] * pr
-    if two:
-        _project(anr, ani, w2r, w2i, R, sym, proj2)
     for w in range(W):
         p, q = 2 * w, 2 * w + 1
         s_p = 0.0
@@ -236,6 +232,18 @@ def sweep(d, zfr, zfi, ur, ui, es, xis, f_old, f_pred, anr, ani, wr, wi, proj, t
                 s_q += anr[q, k] * wr[k] - ani[q, k] * wi[k]
         proj[p] = s_p
         proj[q] = s_q
+
+
+@njit(**FAST)
+def other_outputs(d, anr, ani, wr, wi, w2r, w2i, proj2):
+    """proj2 (2W,): the other output (``S2r``, ``S2i``) under every contact with the forces at their
+    predictions, from the sweep's σ (z_f + hφ2 u_pred) in (wr, wi): σ₂ p = (σ₂/σ) σ p. A separate
+    pass (rotated contact frames only) keeps the sweep's loops free of a branch."""
+    S2r, S2i, R, sym = d[17], d[18], d[15], d[16] == 1
+    for k in range(len(wr)):
+        w2r[k] = S2r[k] * wr[k] - S2i[k] * wi[k]
+        w2i[k] = S2r[k] * wi[k] + S2i[k] * wr[k]
+    _project(anr, ani, w2r, w2i, R, sym, proj2)
 
 
 @njit(**FAST)

@@ -72,7 +72,7 @@ def _sweep(td, n, es, xis, f):
     for p in range(len(f)):  # the last step's coefficients, a bay further on (as run_multi starts)
         kt.coefficients(td, p % 2, es[p // 2] - 1, xis[p // 2], anr, ani, p)
     proj = np.empty(len(f))
-    kt.sweep(td, zfr, zfi, ur, ui, es, xis, 0.9 * f, f, anr, ani, wr, wi, proj, False, wr, wi, proj)
+    kt.sweep(td, zfr, zfi, ur, ui, es, xis, 0.9 * f, f, anr, ani, wr, wi, proj)
     kt.input_sum(td, anr, ani, f, ur, ui)
     outs = np.empty(len(f))
     kt.outputs(td, td.Ur, td.Ui, anr, ani, zfr, zfi, ur, ui, outs)
@@ -92,9 +92,9 @@ def test_symmetric_path_equals_general_path(part):
 
 
 def test_other_output_equals_the_other_directions_table(part):
-    """A rotated contact frame reads the other output of each direction (``S2``, ``C2``: velocity of
-    a displacement table and vice versa): the sweep's second projection and compliance must equal
-    the first ones of the table built for that output, on the same state and forces."""
+    """A rotated contact frame reads the other output of each direction (``other_outputs``, ``C2``:
+    velocity of a displacement table and vice versa): its projection and compliance must equal the
+    sweep's of the table built for that output, on the same state and forces (round-off)."""
     d = part.cz
     es, xis = np.array([5, 17]), np.array([0.3, 0.8])
     f = np.array([7.1e4, 6.9e4, 7.0e4, 7.2e4])
@@ -109,7 +109,9 @@ def test_other_output_equals_the_other_directions_table(part):
                 kt.coefficients(td, p % 2, es[p // 2] - 1, xis[p // 2], anr, ani, p)
             proj, proj2 = np.empty(len(f)), np.full(len(f), np.nan)
             w2r, w2i = np.zeros(n), np.zeros(n)
-            kt.sweep(td, zfr, zfi, ur, ui, es, xis, 0.9 * f, f, anr, ani, wr, wi, proj, two, w2r, w2i, proj2)
+            kt.sweep(td, zfr, zfi, ur, ui, es, xis, 0.9 * f, f, anr, ani, wr, wi, proj)
+            if two:
+                kt.other_outputs(td, anr, ani, wr, wi, w2r, w2i, proj2)
             comp = np.empty((len(f), 2))
             kt.compliance(td, es, xis, comp, two)
             res.append((proj2 if two else proj, comp))

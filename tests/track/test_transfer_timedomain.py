@@ -129,7 +129,7 @@ def _step(d, output, es, xis, f_hz, res_own):
         f_old[:] = f_new  # the last step's accepted forces: the sweep forms their track input
         f_new[P_A] = F[k + 1]
         f_pred[P_A] = 2 * F[k] - F[k - 1] if k > 0 else F[k]
-        kt.sweep(td, zfr, zfi, ur, ui, es, xis, f_old, f_pred, anr, ani, wr, wi, proj, False, wr, wi, proj)
+        kt.sweep(td, zfr, zfi, ur, ui, es, xis, f_old, f_pred, anr, ani, wr, wi, proj)
         kt.compliance(td, es, xis, comp)
         y_a = proj[P_A] + sum(comp[P_A, j] * (f_new[own + j] - f_pred[own + j]) for j in range(2))
         kt.input_sum(td, anr, ani, f_new, ur, ui)

@@ -18,7 +18,7 @@ scenario's dt) shortened to ``pass.duration_s`` = 0.2 s, stepped by the same ker
   the track modes from that of the wheelsets.
 
 Stepping time only (``info.extra["stepping_time_s"]``: no model building, steady state or
-results), median of 3 runs after one warm-up (numba compilation, propagator caches), all cases
+results), median of 7 runs after one warm-up (numba compilation, propagator caches), all cases
 in the same process. The target is a cost per wheelset at most 1.2× that of one wheelset.
 
 Prints a table and ``vehicle pass: per-wheelset cost ratio 2 ws <a>, 8 ws (windows) <b>, 8 ws
@@ -56,7 +56,7 @@ ROOT = Path(__file__).resolve().parents[1]
 BOGIE = ROOT / "scenarios" / "bogie_tangent.yaml"
 TRAIN = ROOT / "scenarios" / "train_tangent.yaml"
 DURATION_S = 0.2
-RUNS = 3
+RUNS = 7
 N_BOGIES = 4  # two cars
 #: 47.5 m from the first to the eighth axle + 6 m of run + two 7.2 m end zones (absorbing 6 m + 2 bays) ≈ 68 m
 LONG_BAYS = 116

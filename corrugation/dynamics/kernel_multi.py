@@ -104,6 +104,16 @@ def _wheelset_input(Bt, F, w, uw):
 
 
 @njit(**FAST)
+def _journal_input(Bt, fj, w, uj):
+    """uj[w] = Σ_j Bt[w, :, 6 + j] fj[w, j]: the modal input of wheelset w's six journal forces."""
+    for k in range(Bt.shape[1]):
+        u = 0.0 + 0.0j
+        for j in range(6):
+            u += Bt[w, k, 6 + j] * fj[w, j]
+        uj[w, k] = u
+
+
+@njit(**FAST)
 def run_multi(n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, roughness, frames, state, samples):
     """Advance ``n_steps`` of h [s] at V [m/s] from t0 [s]; leading contacts at x0 + V t, wheelset w
     at x0 + V t − offset[w]. Arguments as the named tuples above (``roughness``:
@@ -246,7 +256,6 @@ def _make_run(rotated: bool):
         col = np.empty(6)
         xf_new = np.empty_like(xf)
         xf_tmp = np.empty_like(xf)
-        fj_pred = np.empty(6)
         wj_new = np.empty((W, N_JOURNAL))
         ZF_new = np.empty(mf, dtype=np.complex128)
         have_jac = False
@@ -257,13 +266,22 @@ def _make_run(rotated: bool):
         uw = np.empty((W, m), dtype=np.complex128)
         for w in range(W):
             _wheelset_input(Bt, F, w, uw)
-        CwR = np.empty((W, i_j, m))
-        CwI = np.empty((W, i_j, m))
+        CwR = np.empty((W, n_out, m))
+        CwI = np.empty((W, n_out, m))
         for w in range(W):
-            for r in range(i_j):
+            for r in range(n_out):
                 for k in range(m):
                     CwR[w, r, k] = Cw[w, r, k].real
                     CwI[w, r, k] = Cw[w, r, k].imag
+        # the journal forces' modal input now (uj) and a step before (uj_prev): the first-order hold
+        # to the extrapolated end value 2 f_j − f_j,prev is then 2 uj − uj_prev (linear), one
+        # six-term sum per mode and step instead of two
+        uj = np.zeros((W, m), dtype=np.complex128)
+        uj_prev = np.zeros((W, m), dtype=np.complex128)
+        for w in range(W):
+            if frame_of[w] >= 0:
+                _journal_input(Bt, fj, w, uj)
+                _journal_input(Bt, fj_prev, w, uj_prev)
         ZfR = np.empty(m)
         ZfI = np.empty(m)
         ury_s = np.empty(nc)  # sampled rail outputs under the contacts (lateral, vertical)
@@ -291,19 +309,17 @@ def _make_run(rotated: bool):
             # ---- wheelsets: free response with F_n and the journal forces (first-order hold to the
             # extrapolated end value; the contact forces' end value is added after the solve)
             for w in range(W):
-                for j in range(6):
-                    fj_pred[j] = 2.0 * fj[w, j] - fj_prev[w, j]
+                if frame_of[w] >= 0:
+                    for k in range(m):
+                        u0 = uj[w, k]
+                        zf = E[w, k] * Z[w, k] + P12[w, k] * (uw[w, k] + u0) + P2[w, k] * (2.0 * u0 - uj_prev[w, k])
+                        Zf[w, k] = zf + Pb[w, k]
+                else:
+                    for k in range(m):
+                        Zf[w, k] = E[w, k] * Z[w, k] + P12[w, k] * uw[w, k] + Pb[w, k]
                 for k in range(m):
-                    uj0 = 0.0 + 0.0j
-                    uj1 = 0.0 + 0.0j
-                    if frame_of[w] >= 0:
-                        for j in range(6):
-                            uj0 += Bt[w, k, 6 + j] * fj[w, j]
-                            uj1 += Bt[w, k, 6 + j] * fj_pred[j]
-                    zf = E[w, k] * Z[w, k] + P12[w, k] * (uw[w, k] + uj0) + P2[w, k] * uj1 + Pb[w, k]
-                    Zf[w, k] = zf
-                    ZfR[k] = zf.real
-                    ZfI[k] = zf.imag
+                    ZfR[k] = Zf[w, k].real
+                    ZfI[k] = Zf[w, k].imag
                 for r in STEP_ROWS:  # the outputs the contact quantities read (sampling takes all)
                     cr = CwR[w, r]
                     ci = CwI[w, r]
@@ -485,8 +501,16 @@ def _make_run(rotated: bool):
             # ---- frames: stepped with the wheelsets' actual journal motion, give the next journal forces
             if any_frame:
                 for w in range(W):
+                    for k in range(m):
+                        ZfR[k] = Z[w, k].real
+                        ZfI[k] = Z[w, k].imag
                     for r in range(N_JOURNAL):
-                        wj_new[w, r] = _re_dot(Cw[w, i_j + r], Z[w]) - wjs[w, r]
+                        cr = CwR[w, i_j + r]
+                        ci = CwI[w, i_j + r]
+                        acc = 0.0
+                        for k in range(m):
+                            acc += cr[k] * ZfR[k] - ci[k] * ZfI[k]
+                        wj_new[w, r] = acc - wjs[w, r]
                 for fr in range(n_fr):
                     for k in range(mf):
                         u0 = 0.0 + 0.0j
@@ -507,6 +531,10 @@ def _make_run(rotated: bool):
                     for j in range(6):
                         fj_prev[w, j] = fj[w, j]
                         fj[w, j] = _re_dot(Cf[fr, 6 * w + j], Zfr[fr]) if fr >= 0 else 0.0
+                    if fr >= 0:
+                        for k in range(m):
+                            uj_prev[w, k] = uj[w, k]
+                        _journal_input(Bt, fj, w, uj)
             if (step + 1) % sample_every == 0 and ns < len(o_t):
                 o_t[ns] = t1
                 o_x[ns] = x1
@@ -522,13 +550,10 @@ def _make_run(rotated: bool):
                         ZfR[k] = Z[w, k].real
                         ZfI[k] = Z[w, k].imag
                     for r in range(n_out):
-                        if r < i_j:
-                            acc = 0.0
-                            for k in range(m):
-                                acc += CwR[w, r, k] * ZfR[k] - CwI[w, r, k] * ZfI[k]
-                            o_w[ns, w, r] = acc
-                        else:
-                            o_w[ns, w, r] = _re_dot(Cw[w, r], Z[w])
+                        acc = 0.0
+                        for k in range(m):
+                            acc += CwR[w, r, k] * ZfR[k] - CwI[w, r, k] * ZfI[k]
+                        o_w[ns, w, r] = acc
                     for k in range(m):
                         o_Z[ns, w, k] = Z[w, k]
                         if not (math.isfinite(Z[w, k].real) and math.isfinite(Z[w, k].imag)):

@@ -15,19 +15,24 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import IntegrationError
+from .contact_law import GAMMA
 
 STEPS_PER_CONTACT_PERIOD = 8
 STEPS_PER_MODE_PERIOD = 3
 
 
 def contact_resonance_hz(system) -> float:
+    """Along each contact's normal (``contact_frame``): 1/m = Σ_k (e_n·φ_k)² for wheel and rail."""
     w, tp, cp = system.wheelset, system.track, system.contact
     ws = w.ws
     phic, _ = ws.sampler.sample(cp.points)
-    inv_mw = float(np.max(np.sum(phic[:, 2, :] ** 2, axis=1)))
+    g = cp.consts[:, GAMMA]
+    phin = np.cos(g)[:, None] * phic[:, 2, :] - np.sin(g)[:, None] * phic[:, 1, :]
+    inv_mw = float(np.max(np.sum(phin**2, axis=1)))
     x_mid = 0.5 * (tp.res_x[0] + tp.res_x[-1])
     sz = np.array([tp.tm.shape_at(x_mid, r, "z")[tp.idx_z] for r in cp.rails])
-    inv_mr = float(np.max(np.sum(sz**2, axis=1)))
+    sy = np.array([tp.tm.shape_at(x_mid, r, "y")[tp.idx_y] for r in cp.rails])
+    inv_mr = float(np.max(np.cos(g) ** 2 * np.sum(sz**2, axis=1) + np.sin(g) ** 2 * np.sum(sy**2, axis=1)))
     n_static = system.vehicle.axle_load_n / 2
     k_h = max(float(m.stiffness(n_static)) for m in cp.models)
     return float(np.sqrt(k_h * (inv_mw + inv_mr)) / (2 * np.pi))

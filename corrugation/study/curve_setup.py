@@ -67,8 +67,9 @@ class CurveSetup:
     def wheelset(self):
         return self.result.wheelsets[self.wheelset_index]
 
-    def summary(self) -> dict:
-        """JSON-ready record: the curve, every wheelset's position and the pass's two contacts (left = high rail)."""
+    def summary(self, pass_loads: dict | None = None) -> dict:
+        """JSON-ready record: the curve, every wheelset's position and the pass's two contacts (left = high rail);
+        ``pass_loads`` (:meth:`pass_loads`) the axle-box loads the pass applies, reported as ``pass_axle_box``."""
         r = self.result
         keys = ("rolling_radius_m", "contact_angle_rad", "normal_force_n", "xi", "eta", "phi_1_m", "fx_n", "ft_n")
         keys += ("lead_m", "a_m", "b_m", "wheel_contact_y_m", "rail_contact_y_m")
@@ -85,7 +86,7 @@ class CurveSetup:
             "y_m": ws.y_m,
             "yaw_rad": ws.yaw_rad,
             "spin_creepage": ws.spin_creepage,
-            "lateral_force_n": self.lateral_force_n,
+            "lateral_creep_force_n": self.lateral_force_n,
             "flange_force_high_n": ws.flange_force_n("high"),
             "wheelsets": [
                 {"y_m": w.y_m, "yaw_rad": w.yaw_rad, "wheel_load_n": list(w.wheel_load_n)} for w in r.wheelsets
@@ -94,6 +95,13 @@ class CurveSetup:
             "frame_yaw_rad": None if r.frame_yaw_rad != r.frame_yaw_rad else r.frame_yaw_rad,
             "contacts": {
                 side: {k: float(getattr(c, k)) for k in keys} for side, c in zip(("left", "right"), self.contacts)
+            },
+            "pass_axle_box": None
+            if pass_loads is None
+            else {
+                "lateral_force_n": float(pass_loads["lateral_force_n"]),
+                "vertical_loads_n": [float(v) for v in pass_loads["journal_loads_n"]],
+                "yaw_moment_nm": float(pass_loads["yaw_moment_nm"]),
             },
         }
 

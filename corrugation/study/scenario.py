@@ -165,6 +165,15 @@ class ScenarioModels:
             )  # fmt: skip
         return self._curve_cache[key]
 
+    def curve_pass_loads(self, curve) -> dict:
+        """The axle-box loads of the pass on the curve ``curve`` (``CurveSetup.pass_loads``) for this
+        scenario's contact frames, wheelset contact points and vehicle."""
+        ws = self.wheelset
+        pts = [ws.contact_points[n].xyz[1:] for n in assign_rails(ws)[0]]
+        return curve.pass_loads(
+            self.settings().contact_frame, pts, self.vehicle.journal_half_span_m, self.vehicle.axle_load_n
+        )
+
     def pass_system(self, operating: OperatingParams | None = None) -> tuple[CoupledSystem, float]:
         """The coupled system of one pass at ``operating`` and the leading contact's start x0 [m]:
         a :class:`CoupledSystem` for one wheelset, a ``consist.ConsistSystem`` for a bogie or a train."""
@@ -181,14 +190,7 @@ class ScenarioModels:
             cms = (ContactModel(self.contact_params), ContactModel(self.contact_params))
         else:
             cms = curve.contact_models(self.contact_params)
-            ws = self.wheelset
-            pts = [ws.contact_points[n].xyz[1:] for n in assign_rails(ws)[0]]
-            op = replace(
-                op,
-                **curve.pass_loads(
-                    self.settings().contact_frame, pts, self.vehicle.journal_half_span_m, self.vehicle.axle_load_n
-                ),
-            )
+            op = replace(op, **self.curve_pass_loads(curve))
         system = build_coupled(
             self.wheelset, self.track, cms, self.vehicle, op, self.settings(), (x0 - 0.05, x1 + 0.05)
         )

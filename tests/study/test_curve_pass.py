@@ -133,6 +133,18 @@ def test_curve_scenario_runs_end_to_end(tmp_path):
     curve = summary["curve"]
     assert curve["high_rail"] == "left" and curve["wheelset"] == "leading"
     assert 0.004 < curve["yaw_rad"] < 0.0125 and curve["contacts"]["left"]["contact_angle_rad"] > 0.6
+    # the axle-box loads the pass applied: the lateral force of all the curving's contact forces (the flange's
+    # normal force pushes the wheelset towards the low rail), the load transfer, the yaw reaction
+    box = curve["pass_axle_box"]
+    fy_all = sum(
+        -c["normal_force_n"] * np.sin(g) + c["ft_n"] * np.cos(g)
+        for c, g in (
+            (curve["contacts"][s], curve["contacts"][s]["contact_angle_rad"] * sg)
+            for s, sg in (("left", 1), ("right", -1))
+        )
+    )
+    assert box["lateral_force_n"] == pytest.approx(-fy_all, rel=1e-9)
+    assert len(box["vertical_loads_n"]) == 2 and box["yaw_moment_nm"] != 0.0
 
 
 def test_metro_curve_braking_scenario_curving():

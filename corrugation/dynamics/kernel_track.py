@@ -217,21 +217,7 @@ def sweep(d, zfr, zfi, ur, ui, es, xis, f_old, f_pred, anr, ani, wr, wi, proj):
         pi = fi + P2r[k] * wi[k] + P2i[k] * wr[k]
         wr[k] = Sr[k] * pr - Si[k] * pi
         wi[k] = Sr[k] * pi + Si[k] * pr
-    for w in range(W):
-        p, q = 2 * w, 2 * w + 1
-        s_p = 0.0
-        s_q = 0.0
-        if sym:
-            for k in range(n):
-                v = anr[p, k] * wr[k] - ani[p, k] * wi[k]
-                s_p += v
-                s_q += R[k] * v
-        else:
-            for k in range(n):
-                s_p += anr[p, k] * wr[k] - ani[p, k] * wi[k]
-                s_q += anr[q, k] * wr[k] - ani[q, k] * wi[k]
-        proj[p] = s_p
-        proj[q] = s_q
+    _project(anr, ani, wr, wi, R, sym, proj)
 
 
 @njit(**FAST)
@@ -246,7 +232,7 @@ def other_outputs(d, anr, ani, wr, wi, w2r, w2i, proj2):
     _project(anr, ani, w2r, w2i, R, sym, proj2)
 
 
-@njit(**FAST)
+@njit(inline="always", **FAST)
 def _project(anr, ani, wr, wi, R, sym, proj):
     """proj_p = Re Σ_k a_p,k (wr + i wi)_k for every contact p (2W,)."""
     n = len(wr)

@@ -11,6 +11,8 @@ scenario's dt) shortened to ``pass.duration_s`` = 0.2 s, stepped by the same ker
 * ``8 ws windows``: a two-car train (motor car + trailer car: four bogies) run as a train is
   run, one window per bogie on the 46-bay track, but every bogie stepped (``run_consist_pass``
   steps identical bogies once; here all four are, so the cost is per wheelset simulated);
+* ``16 ws windows``: the whole four-car train of ``train_tangent.yaml`` the same way (eight
+  bogies, every one stepped);
 * ``8 ws one window``: the same eight wheelsets (2.5 m wheelbases, bogie centres 19 m apart,
   26 m cars) and four frames on ONE track long enough for all of them (``LONG_BAYS`` bays):
   the cost of a long shared track (more track modes);
@@ -21,8 +23,8 @@ Stepping time only (``info.extra["stepping_time_s"]``: no model building, steady
 results), median of 7 runs after one warm-up (numba compilation, propagator caches), all cases
 in the same process. The target is a cost per wheelset at most 1.2× that of one wheelset.
 
-Prints a table and ``vehicle pass: per-wheelset cost ratio 2 ws <a>, 8 ws (windows) <b>, 8 ws
-(one window) <c>; bogie real-time factor <r>×``.
+Prints a table and ``vehicle pass: per-wheelset cost ratio 2 ws <a>, 8 ws (windows) <b>, 16 ws
+(4-car train, windows) <d>, 8 ws (one window) <c>; bogie real-time factor <r>×``.
 """
 
 from __future__ import annotations
@@ -112,25 +114,27 @@ def bogie_cases(models):
     }
 
 
-def train_windows(base):
-    """The train's models and the window of each bogie of its first two cars, front to back."""
+def train_windows(base, n_bogies=None):
+    """The train's models and the window of each bogie of its first ``n_bogies`` bogies (all when
+    None), front to back."""
     models = train_models(base)
     cs, x0 = models.pass_system()
     window_of = {c[0]: w.system for w in cs.windows for c in w.copies}  # by the bogie's first wheelset name
     seq, k = [], 0
-    for b, _ in models.consist.bogie_positions()[:N_BOGIES]:
+    for b, _ in models.consist.bogie_positions()[:n_bogies]:
         seq.append(window_of[f"ws{k + 1}"])
         k += len(b.axles)
     return models, cs, x0, seq
 
 
 def train_windows_case(models, cs, x0, seq):
-    """The first two cars' bogies, each on its own window, every bogie stepped."""
+    """The bogies of ``seq``, each on its own window, every bogie stepped."""
     behind = max(float(np.max(v.offset_m)) for v in seq)
     x_range = (x0 - behind - 0.05, x0 + cs.speed_m_s * DURATION_S + 0.05)
     rough = roughness_for(models, cs, x_range)
-    info = f"{N_BOGIES} windows × {models.track.n_modes} track modes ({len(cs.windows)} distinct bogies)"
-    return 8, info, lambda: [run_vehicle_pass(v, rough, x0) for v in seq]
+    n_ws = sum(v.n_wheelsets for v in seq)
+    info = f"{len(seq)} windows × {models.track.n_modes} track modes ({len(cs.windows)} distinct bogies)"
+    return n_ws, info, lambda: [run_vehicle_pass(v, rough, x0) for v in seq]
 
 
 def train_one_window_cases(base, seq):
@@ -179,8 +183,9 @@ def main() -> None:
     print(f"bogie models built in {time.perf_counter() - t0:.0f} s", flush=True)
     cases = bogie_cases(base)
     t0 = time.perf_counter()
-    train = train_windows(base)
+    train = train_windows(base, N_BOGIES)
     cases["8 ws (windows)"] = train_windows_case(*train)
+    cases["16 ws (windows)"] = train_windows_case(*train_windows(base))
     print(f"train windows built in {time.perf_counter() - t0:.0f} s", flush=True)
     t0 = time.perf_counter()
     cases.update(train_one_window_cases(base, train[3]))
@@ -212,7 +217,8 @@ def main() -> None:
     rtf_bogie = DURATION_S / rows["2 ws (bogie)"][2]
     print(
         f"vehicle pass: per-wheelset cost ratio 2 ws {ratio['2 ws (bogie)']:.2f}, 8 ws (windows) "
-        f"{ratio['8 ws (windows)']:.2f}, 8 ws (one window) {ratio['8 ws (one window)']:.2f}; "
+        f"{ratio['8 ws (windows)']:.2f}, 16 ws (4-car train, windows) {ratio['16 ws (windows)']:.2f}, "
+        f"8 ws (one window) {ratio['8 ws (one window)']:.2f}; "
         f"bogie real-time factor {rtf_bogie:.2f}×"
     )
 

@@ -93,24 +93,27 @@ def _re_dot(C, Z):
     return acc
 
 
-@njit(**FAST)
-def _wheelset_input(Bt, F, w, uw):
-    """uw[w] = Σ_j Bt[w, :, j] F[6w + j]: the modal input of wheelset w's six contact forces."""
+@njit(inline="always", **FAST)
+def _modal_input(Bt, c0, f, f0, w, out):
+    """out[w] = Σ_j Bt[w, :, c0 + j] f[f0 + j] (j < 6): the modal input of six of wheelset w's
+    forces, its contact forces (c0 = 0, f = F, f0 = 6w) or its journal forces (c0 = 6)."""
     for k in range(Bt.shape[1]):
         u = 0.0 + 0.0j
         for j in range(6):
-            u += Bt[w, k, j] * F[6 * w + j]
-        uw[w, k] = u
+            u += Bt[w, k, c0 + j] * f[f0 + j]
+        out[w, k] = u
+
+
+@njit(**FAST)
+def _wheelset_input(Bt, F, w, uw):
+    """uw[w]: the modal input of wheelset w's six contact forces (F flat, 6 per wheelset)."""
+    _modal_input(Bt, 0, F, 6 * w, w, uw)
 
 
 @njit(**FAST)
 def _journal_input(Bt, fj, w, uj):
-    """uj[w] = Σ_j Bt[w, :, 6 + j] fj[w, j]: the modal input of wheelset w's six journal forces."""
-    for k in range(Bt.shape[1]):
-        u = 0.0 + 0.0j
-        for j in range(6):
-            u += Bt[w, k, 6 + j] * fj[w, j]
-        uj[w, k] = u
+    """uj[w]: the modal input of wheelset w's six journal forces (fj (W, 6))."""
+    _modal_input(Bt, 6, fj[w], 0, w, uj)
 
 
 @njit(**FAST)
@@ -132,9 +135,13 @@ def run_multi(n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, ro
     for k in range(len(Zy)):
         zy[0][k] = Zy[k].real
         zy[1][k] = Zy[k].imag
+    cg = np.empty(nc)
+    sg = np.empty(nc)
     rotated = False
     for p in range(nc):
-        if math.sin(contact[0][p, GAMMA]) != 0.0:
+        cg[p] = math.cos(contact[0][p, GAMMA])
+        sg[p] = math.sin(contact[0][p, GAMMA])
+        if sg[p] != 0.0:
             rotated = True
     args = (n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, roughness, frames, state, zz, zy, wz, wy)
     out = _run_rotated(*args, samples) if rotated else _run_vertical(*args, samples)
@@ -143,12 +150,6 @@ def run_multi(n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, ro
     F = state[3]
     fz = np.empty(nc)
     fy = np.empty(nc)
-    consts = contact[0]
-    cg = np.empty(nc)
-    sg = np.empty(nc)
-    for p in range(nc):
-        cg[p] = math.cos(consts[p, GAMMA])
-        sg[p] = math.sin(consts[p, GAMMA])
     _track_loads(F, cg, sg, fz, fy)
     kt.input_sum(tdz, wz[2], wz[3], fz, wz[6], wz[7])
     kt.input_sum(tdy, wy[2], wy[3], fy, wy[6], wy[7])
@@ -213,8 +214,8 @@ def _make_run(rotated: bool):
         zfry, zfiy, anry, aniy, wry, wiy, ury, uiy = wy
         Zf = np.empty((W, m), dtype=np.complex128)
         ywf = np.zeros((W, n_out))
-        # the contact frames (``contact_frame``): cos γ, sin γ per contact; ``rotated`` when any γ ≠ 0,
-        # which needs the track's other outputs (vertical velocity, lateral displacement) and δΩ too
+        # the contact frames (``contact_frame``): cos γ, sin γ per contact; the rotated build also reads
+        # the track's other outputs (vertical velocity, lateral displacement) and δΩ
         cgp = np.empty(nc)
         sgp = np.empty(nc)
         for p in range(nc):

@@ -45,12 +45,8 @@ class SteadyState:
     penetration_m: np.ndarray
     rail_z_m: np.ndarray  # (2,) rail vertical deflection under each wheel
     wheel_z_m: np.ndarray  # (2,) wheel surface displacement along each contact's normal (vertical at γ = 0)
+    rail_n_m: np.ndarray  # (2,) rail displacement along each contact's normal (= rail_z_m at γ = 0)
     axle_torque_nm: float = 0.0  # torque the contacts' longitudinal forces balance, r Σ fx [N·m]
-    rail_n_m: np.ndarray = None  # (2,) rail displacement along each contact's normal (= rail_z_m at γ = 0)
-
-    def __post_init__(self):
-        if self.rail_n_m is None:
-            object.__setattr__(self, "rail_n_m", np.asarray(self.rail_z_m, dtype=float).copy())
 
 
 def track_shapes(system: CoupledSystem, x: float):
@@ -251,6 +247,6 @@ def steady_state(
         quant[:, 0],
         wz,
         np.array([yw[2], yw[N_OUT_PER_CONTACT + 2]]),
+        rail_n,
         axle_torque_nm=float(r_c * (F[0] + F[3])),
-        rail_n_m=rail_n,
     )

@@ -29,6 +29,9 @@ column           meaning                                                  unit
 ``FX_SET``       prescribed longitudinal force on the wheel               N
 ``TRANSIENT``    1.0: the law's inputs filtered by the exact-theory fit   -
 ``GAMMA``        contact angle γ of the contact frame (normal about +x)   rad
+``DXI_DY``       ∂ξ/∂Δy of the contact geometry (−(dr/dy)/r + 1/R)        1/m
+``DPHI_DY``      ∂φ0/∂Δy of the contact geometry                          1/m²
+``DGAMMA_DY``    dγ/dy: the contact normal's rotation per Δy              rad/m
 ===============  =======================================================  ========
 
 ``XI0`` / ``ETA0C`` carry creepages that the rigid-body states of the pass do not produce
@@ -40,6 +43,17 @@ follows from the wheelset's spin freely (no creep damping of the spin).
 ``GAMMA`` is the rotation of the contact frame (:mod:`.contact_frame`): the forces of a contact
 are (f_x, f_t, N) in that frame and :func:`contact_quantities` takes the wheel's and the rail's
 motion projected on it (0: the vertical normal of a flat or centred contact).
+
+``DXI_DY``, ``DPHI_DY``, ``DGAMMA_DY`` make the contact geometry follow the wheelset's lateral motion
+(:func:`geometry_shift`, :func:`rotate_by`): Δy is the lateral displacement of the wheel's contact
+point relative to the rail's, along the global y, from its value in the steady state. To first order
+in Δy the rolling radius moves by (dr/dy) Δy (ξ += ``DXI_DY`` Δy), the spin creepage −sin γ / r
+(− cos γ / R in a curve) with γ and r (φ += ``DPHI_DY`` Δy), and the contact normal turns by
+Δγ = ``DGAMMA_DY`` Δy: the law's forces (f_t, N), which act along the turned frame, have in the
+frame of ``GAMMA`` the components (f_t − N Δγ, N + f_t Δγ) — the gravitational stiffness of the
+profiles. The penetration along the normal is unchanged to first order (the frame projection of
+the lateral motion is in ``contact_quantities``). All 0: the geometry frozen at the operating point
+(flat treads, tangent track without profiles).
 
 ``TRANSIENT`` = 1 is ``non_steady.model: exact_fit``: instead of lagging the law's output
 (``TAU_UNIT``, then 0), the law's *inputs* are filtered, F = law(N_f, ξ_f, η_f, φ_f) with
@@ -81,7 +95,10 @@ FX_MODE = 14
 FX_SET = 15
 TRANSIENT = 16
 GAMMA = 17
-N_CONSTS = 18
+DXI_DY = 18
+DPHI_DY = 19
+DGAMMA_DY = 20
+N_CONSTS = 21
 
 #: filtered inputs of the law per contact (``TRANSIENT``): N, ξ, η, φ; which fit each uses
 N_FILTERED = 4
@@ -114,6 +131,9 @@ CONTACT_FIELDS = (
     "fx_set",
     "transient",
     "gamma",
+    "dxi_dy",
+    "dphi_dy",
+    "dgamma_dy",
 )
 
 
@@ -129,6 +149,18 @@ def contact_quantities(u_z, v_x, v_y, rail_z, rail_vy, rough, spin_rate, speed, 
     [m/s]; ξ0: the XI0 column; η0: lateral creepage offset (angle of attack of the steady state
     plus the ETA0C column); φ0: the PHI0 column. Offsets 0 give the affine (compliance) part."""
     return rail_z + rough - u_z, v_x / speed + xi0, (v_y - rail_vy) / speed + eta0, phi0 + spin_rate / speed
+
+
+def geometry_shift(k, dy):
+    """(Δξ, Δφ [1/m], Δγ [rad]) of one contact whose wheel has moved by Δy = ``dy`` [m] across its
+    rail from the steady state (``DXI_DY``, ``DPHI_DY``, ``DGAMMA_DY``; module docstring)."""
+    return k[DXI_DY] * dy, k[DPHI_DY] * dy, k[DGAMMA_DY] * dy
+
+
+def rotate_by(ft, n, dgamma):
+    """The law's (f_t, N) [N] of a contact whose normal has turned by Δγ [rad] about +x, as components
+    in the frame of ``GAMMA`` (first order in Δγ): (f_t − N Δγ, N + f_t Δγ)."""
+    return ft - n * dgamma, n + ft * dgamma
 
 
 def contact_forces(k, delta, xi, eta, phi):
@@ -176,6 +208,8 @@ def filter_output(u, x0, x1, x2, c0, c1, c2):
 
 _OWN = (
     "contact_quantities",
+    "geometry_shift",
+    "rotate_by",
     "contact_forces_at",
     "contact_forces",
     "contact_lag_time",

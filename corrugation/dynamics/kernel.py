@@ -65,8 +65,9 @@ _filter_output = _LAW.filter_output
 RoughnessArrays = namedtuple("RoughnessArrays", "s0 ds values")
 #: Output samples (every ``sample_every``-th step), filled from index 0: t (n,), x (n,),
 #: F (n, 6), aux (n, 6) steady fx, fy, mz, creep (n, 2, 3) ξ, η, φ, uw, ur (n, 2, 3) wheel and
-#: rail displacements, rough (n, 2), Z (n, m), w (n, n_out) wheelset outputs.
-Samples = namedtuple("Samples", "t x F aux creep uw ur rough Z w")
+#: rail displacements, rough (n, 2), Z (n, m), w (n, n_out) wheelset outputs, dy (n, 2) the
+#: contacts' lateral shift Δy [m] (``contact_law.geometry_shift``).
+Samples = namedtuple("Samples", "t x F aux creep uw ur rough Z w dy")
 
 
 @njit(cache=True)

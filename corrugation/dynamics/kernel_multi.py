@@ -37,8 +37,11 @@ import numpy as np
 from numba import njit
 
 from . import kernel_track as kt
-from .contact_law import ETA0C, GAMMA, N_FILTERED, N_POLES, PHI0, TRANSIENT, XI0
-from .kernel import FAST, _contact_law, _element, _interp_uniform, _invert, _quantities
+from .contact_law import DGAMMA_DY, DPHI_DY, DXI_DY, ETA0C, GAMMA, N_FILTERED, N_POLES, PHI0, TRANSIENT, XI0
+from .kernel import _LAW, FAST, _contact_law, _element, _interp_uniform, _invert, _quantities
+
+_geometry_shift = _LAW.geometry_shift
+_rotate_by = _LAW.rotate_by
 
 #: Stacked wheelset propagators, W wheelsets padded to m states: E, P1, P2 (W, m), Bt (W, m, 12),
 #: b0t (W, m), Cw (W, n_out, m), Sw (W, n_out, 6) output compliance of the contact forces,
@@ -49,19 +52,24 @@ MultiWheelsetArrays = namedtuple("MultiWheelsetArrays", "E P1 P2 Bt b0t Cw Sw of
 #: correction res_z (W, 2, n_r) [m/N] of each wheelset's contacts on the grid res_x0 + i·res_dx
 #: (at x − d_w).
 MultiTrackArrays = namedtuple("MultiTrackArrays", "tz ty node_x res_x0 res_dx res_z")
-#: Contact: consts (2W, N_CONSTS), eta0 (W,) steady lateral creepage offsets, f_limit [N], fit.
-MultiContactArrays = namedtuple("MultiContactArrays", "consts eta0 f_limit fit")
+#: Contact: consts (2W, N_CONSTS), eta0 (W,) steady lateral creepage offsets, f_limit [N], fit,
+#: dy0 (2W,) [m] each contact's lateral wheel-minus-rail displacement in the steady state (the
+#: reference of the geometry's Δy, ``contact_law.geometry_shift``).
+MultiContactArrays = namedtuple("MultiContactArrays", "consts eta0 f_limit fit dy0")
 #: Frames (n_f ≥ 1 rows, unused when no wheelset has a frame): Ef, P1f, P2f (n_f, mf),
 #: Btf (n_f, mf, 12 W) input of the journal motion of every wheelset (zero for the others'),
 #: Cf (n_f, 6 W, mf) journal forces on every wheelset, frame_of (W,) int64 (−1: fixed frame).
 FrameArrays = namedtuple("FrameArrays", "Ef P1f P2f Btf Cf frame_of")
 #: State (in place): Z (W, m), Zz, Zy (n_h,) complex track modal states, F, F_prev, fss (6W), n_iter (1,), xf (2W, N_FILTERED,
 #: N_POLES), uf (2W, N_FILTERED), Zf_frame (n_f, mf) frame modal states, fj, fj_prev (W, 6)
-#: journal forces now and a step before, wj (W, 12) journal motion perturbation now.
-MultiState = namedtuple("MultiState", "Z Zz Zy F F_prev fss n_iter xf uf Zfr fj fj_prev wj")
+#: journal forces now and a step before, wj (W, 12) journal motion perturbation now; dy, dy_prev
+#: (2W,) [m] the contacts' Δy now and a step before, FL (6W) the law's forces (before the geometry's
+#: rotation ``contact_law.rotate_by``: the creep lag's state; = F without it).
+MultiState = namedtuple("MultiState", "Z Zz Zy F F_prev fss n_iter xf uf Zfr fj fj_prev wj dy dy_prev FL")
 #: Samples: t, x (n,) leading contact position, F, aux (n, 6W), creep, uw, ur (n, 2W, 3),
-#: rough (n, 2W), Z (n, W, m), w (n, W, n_out), fj (n, W, 6) journal forces from the frames.
-MultiSamples = namedtuple("MultiSamples", "t x F aux creep uw ur rough Z w fj")
+#: rough (n, 2W), Z (n, W, m), w (n, W, n_out), fj (n, W, 6) journal forces from the frames, dy (n, 2W)
+#: [m] the contacts' Δy (0 unless the geometry follows, ``contact_law.DXI_DY``…).
+MultiSamples = namedtuple("MultiSamples", "t x F aux creep uw ur rough Z w fj dy")
 
 OUT_W = 6
 N_JOURNAL = 12  # journal outputs per wheelset: u (2 × 3), v (2 × 3)
@@ -83,6 +91,16 @@ def _track_loads(F, cg, sg, fz, fy, rotated=True):
         else:
             fz[p] = n
             fy[p] = ft
+
+
+@njit(inline="always", **FAST)
+def _turn(F, out, dg, w):
+    """out ← wheelset w's contact forces F (f_x, f_t, N per contact) with each contact's (f_t, N)
+    turned by the geometry's Δγ = dg[p] (``contact_law.rotate_by``)."""
+    for c in range(2):
+        p = 2 * w + c
+        out[3 * p] = F[3 * p]
+        out[3 * p + 1], out[3 * p + 2] = _rotate_by(F[3 * p + 1], F[3 * p + 2], dg[p])
 
 
 @njit(**FAST)
@@ -136,12 +154,13 @@ def run_multi(n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, ro
         zy[0][k] = Zy[k].real
         zy[1][k] = Zy[k].imag
     cg = np.empty(nc)
+    kc = contact[0]
     sg = np.empty(nc)
     rotated = False
     for p in range(nc):
         cg[p] = math.cos(contact[0][p, GAMMA])
         sg[p] = math.sin(contact[0][p, GAMMA])
-        if sg[p] != 0.0:
+        if sg[p] != 0.0 or kc[p, DXI_DY] != 0.0 or kc[p, DPHI_DY] != 0.0 or kc[p, DGAMMA_DY] != 0.0:
             rotated = True
     args = (n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, roughness, frames, state, zz, zy, wz, wy)
     out = _run_rotated(*args, samples) if rotated else _run_vertical(*args, samples)
@@ -164,9 +183,16 @@ def run_multi(n_steps, sample_every, h, V, x0, t0, wheelsets, track, contact, ro
 
 def _make_run(rotated: bool):
     """The stepping loop of ``run_multi``, specialised on ``rotated`` (a compile-time constant of the
-    closure): True when some contact frame is rotated (``contact_law.GAMMA`` ≠ 0), which reads the
-    track's other outputs, δΩ and the frames' mixing; False compiles the vertical-normal pass
-    without that work (measured 4–5 % of its step otherwise)."""
+    closure): True when some contact frame is rotated (``contact_law.GAMMA`` ≠ 0) or the geometry
+    follows the lateral motion (``DXI_DY``, ``DPHI_DY``, ``DGAMMA_DY``), which reads the track's other
+    outputs, δΩ, the frames' mixing and the contacts' Δy; False compiles the vertical-normal pass
+    without that work (measured 4–5 % of its step otherwise).
+
+    The geometry is explicit in the step: its shifts use Δy extrapolated to the step's end from the
+    last two steps (2 Δy_n − Δy_{n−1}, second order like the journal forces' hold), the forces stay
+    implicit. Δy varies at the wheelset's lateral dynamics and the shifts' stiffnesses (≲ 10⁷ N/m,
+    creep coefficient × dr/dy / r, N dγ/dy) are two orders below the Hertz contact's, which stays
+    implicit (``docs/theory/pass.md`` §1.3)."""
 
     @njit(**FAST)
     def _run(
@@ -194,11 +220,11 @@ def _make_run(rotated: bool):
         tdz, tdy, node_x, res_x0, res_dx, res_z = track
         zzr, zzi = zz
         zyr, zyi = zy
-        consts, eta0, f_limit, fit = contact
+        consts, eta0, f_limit, fit, dy0 = contact
         rough_s0, rough_ds, rough = roughness
         Ef, P1f, P2f, Btf, Cf, frame_of = frames
-        Z, _, _, F, F_prev, fss, n_iter, xf, uf, Zfr, fj, fj_prev, wj = state
-        o_t, o_x, o_F, o_aux, o_creep, o_uw, o_ur, o_rough, o_Z, o_w, o_fj = samples
+        Z, _, _, F, F_prev, fss, n_iter, xf, uf, Zfr, fj, fj_prev, wj, dy, dy_prev, FL = state
+        o_t, o_x, o_F, o_aux, o_creep, o_uw, o_ur, o_rough, o_Z, o_w, o_fj, o_dy = samples
         W, m = E.shape
         nc = 2 * W
         nf = 6 * W
@@ -227,6 +253,13 @@ def _make_run(rotated: bool):
         compy2 = np.zeros((nc, 2))
         w2z = (np.zeros(len(zzr)), np.zeros(len(zzr)))
         w2y = (np.zeros(len(zyr)), np.zeros(len(zyr)))
+        # the geometry's shifts at the step's end (extrapolated Δy): creepage, spin, normal's turn
+        gxi = np.zeros(nc)
+        gphi = np.zeros(nc)
+        gdg = np.zeros(nc)
+        ty2s = np.zeros(nc)  # the rail's lateral displacement's free part per contact (for Δy)
+        Fr = np.empty(nf)  # the law's forces turned by the geometry (rotated build)
+        Frt = np.empty(nf)
         projz = np.empty(nc)
         projy = np.empty(nc)
         compz = np.empty((nc, 2))
@@ -328,11 +361,12 @@ def _make_run(rotated: bool):
                     for k in range(m):
                         acc += cr[k] * ZfR[k] - ci[k] * ZfI[k]
                     ywf[w, r] = acc
-                if rotated:  # δΩ: the spin about a tilted normal
-                    acc = 0.0
-                    for k in range(m):
-                        acc += CwR[w, i_spin, k] * ZfR[k] - CwI[w, i_spin, k] * ZfI[k]
-                    ywf[w, i_spin] = acc
+                if rotated:  # δΩ: the spin about a tilted normal; u_t of the contacts: their Δy
+                    for r in (i_spin, 1, OUT_W + 1):
+                        acc = 0.0
+                        for k in range(m):
+                            acc += CwR[w, r, k] * ZfR[k] - CwI[w, r, k] * ZfI[k]
+                        ywf[w, r] = acc
             # ---- track: one free response with all old forces; the outputs with every force at its
             # linear prediction, the implicit solve then corrects each wheelset's own (the coupling of
             # two wheelsets through the rail within one step is second order in h: module docstring)
@@ -350,6 +384,9 @@ def _make_run(rotated: bool):
                 kt.other_outputs(tdy, anry, aniy, wry, wiy, w2y[0], w2y[1], projy2)
                 kt.compliance(tdz, es, xis, compz2, True)
                 kt.compliance(tdy, es, xis, compy2, True)
+            if rotated:  # the geometry at the step's end, Δy extrapolated (``_make_run``)
+                for p in range(nc):
+                    gxi[p], gphi[p], gdg[p] = _geometry_shift(consts[p], 2.0 * dy[p] - dy_prev[p])
             for w in range(W):
                 xw = x1 - offset[w]
                 for c in range(2):
@@ -402,16 +439,21 @@ def _make_run(rotated: bool):
                     for j in range(2):
                         tz -= compz[p, j] * f_pred_z[2 * w + j]
                         ty -= compy[p, j] * f_pred_y[2 * w + j]
+                    xi0p = consts[p, XI0]
+                    phi0p = consts[p, PHI0]
                     if rotated:
                         tz2 = 0.0
                         ty2 = 0.0
                         for j in range(2):
                             tz2 -= compz2[p, j] * f_pred_z[2 * w + j]
                             ty2 -= compy2[p, j] * f_pred_y[2 * w + j]
-                        rail_n = cgp[p] * (projz[p] + tz) - sgp[p] * (projy2[p] + ty2)
+                        ty2s[p] = projy2[p] + ty2
+                        rail_n = cgp[p] * (projz[p] + tz) - sgp[p] * ty2s[p]
                         rail_t = cgp[p] * (projy[p] + ty) + sgp[p] * (projz2[p] + tz2)
                         r_n = cgp[p] * rz[p]
                         spin = cgp[p] * ywf[w, i_yaw] - sgp[p] * ywf[w, i_spin]
+                        xi0p += gxi[p]
+                        phi0p += gphi[p]
                     else:
                         rail_n = projz[p] + tz
                         rail_t = projy[p] + ty
@@ -419,7 +461,7 @@ def _make_run(rotated: bool):
                         spin = ywf[w, i_yaw]
                     d, xi, et, ph = _quantities(
                         ywf[w, base + 2], ywf[w, base + 3], ywf[w, base + 4], rail_n, rail_t, r_n, spin, V,
-                        consts[p, XI0], eta0[w] + consts[p, ETA0C], consts[p, PHI0],
+                        xi0p, eta0[w] + consts[p, ETA0C], phi0p,
                     )  # fmt: skip
                     yf[4 * p] = d
                     yf[4 * p + 1] = xi
@@ -434,6 +476,9 @@ def _make_run(rotated: bool):
             for j in range(nf):
                 Fn[j] = Fp[j]
             converged = False
+            Fl = FL if rotated else F  # the creep lag's previous forces: the law's (``MultiState``)
+            Fa = Fr if rotated else Ft  # the forces the law applies: turned by the geometry
+            Fat = Frt if rotated else Ftmp
             for it in range(40):
                 for w in range(W):
                     for r in range(8):
@@ -444,10 +489,12 @@ def _make_run(rotated: bool):
                 scale = 1.0
                 err = 0.0
                 for w in range(W):
-                    _contact_law(y, F, fss, consts, h, V, fit, xf, uf, Ft, aux, xf_new, w)
+                    _contact_law(y, Fl, fss, consts, h, V, fit, xf, uf, Ft, aux, xf_new, w)
+                    if rotated:
+                        _turn(Ft, Fr, gdg, w)
                 for j in range(nf):
-                    scale = max(scale, abs(Ft[j]))
-                    err = max(err, abs(Fn[j] - Ft[j]))
+                    scale = max(scale, abs(Fa[j]))
+                    err = max(err, abs(Fn[j] - Fa[j]))
                 n_iter[0] += 1
                 if err <= 1e-7 * scale:
                     converged = True
@@ -461,12 +508,14 @@ def _make_run(rotated: bool):
                             dF = 1e-7 * max(abs(Fn[o6 + j]), 1.0)
                             for r in range(8):
                                 ysave[8 * w + r] = y[8 * w + r] + Sblk[w, r, j] * dF
-                            _contact_law(ysave, F, fss, consts, h, V, fit, xf, uf, Ftmp, auxt, xf_tmp, w)
+                            _contact_law(ysave, Fl, fss, consts, h, V, fit, xf, uf, Ftmp, auxt, xf_tmp, w)
+                            if rotated:
+                                _turn(Ftmp, Frt, gdg, w)
                             for r in range(6):
-                                Jf[r, j] = (1.0 if r == j else 0.0) - (Ftmp[o6 + r] - Ft[o6 + r]) / dF
+                                Jf[r, j] = (1.0 if r == j else 0.0) - (Fat[o6 + r] - Fa[o6 + r]) / dF
                         _invert(Jf, piv, col, dxv, Ji[w])
                     for r in range(6):
-                        res[r] = Ft[o6 + r] - Fn[o6 + r]
+                        res[r] = Fa[o6 + r] - Fn[o6 + r]
                     for r in range(6):
                         acc = 0.0
                         for j in range(6):
@@ -491,6 +540,23 @@ def _make_run(rotated: bool):
                 F_prev[j] = F[j]
                 F[j] = Fn[j]
                 fss[j] = aux[j]
+            if rotated:  # the law's forces (the lag's state) and each contact's Δy at the step's end
+                for j in range(nf):
+                    FL[j] = Ft[j]
+                for w in range(W):
+                    for c in range(2):
+                        p = 2 * w + c
+                        base = OUT_W * c
+                        ut = ywf[w, base + 1]
+                        un = ywf[w, base + 2]
+                        for j in range(6):
+                            ut += Sw[w, base + 1, j] * Fn[6 * w + j]
+                            un += Sw[w, base + 2, j] * Fn[6 * w + j]
+                        ry = ty2s[p]
+                        for j in range(2):
+                            ry += compy2[p, j] * f_old_y[2 * w + j]
+                        dy_prev[p] = dy[p]
+                        dy[p] = cgp[p] * ut - sgp[p] * un - ry - dy0[p]
             for p in range(nc):
                 if consts[p, TRANSIENT] > 0.5:
                     uf[p, 0] = Ft[3 * p + 2]
@@ -567,6 +633,7 @@ def _make_run(rotated: bool):
                         o_creep[ns, p, 1] = y[4 * p + 2]
                         o_creep[ns, p, 2] = y[4 * p + 3]
                         o_rough[ns, p] = rz[p]
+                        o_dy[ns, p] = dy[p] if rotated else 0.0
                         for a in range(3):
                             o_uw[ns, p, a] = o_w[ns, w, OUT_W * c + a]
                         o_ur[ns, p, 0] = 0.0

@@ -42,7 +42,7 @@ from .contact_law import ETA0C, FIT, FIT_OF_INPUT, GAMMA, N_FILTERED, N_POLES, P
 from .reference import n_filter_states
 from .run import filter_inputs, steady_loads
 from .stability import StabilityResult
-from .steady import steady_state
+from .steady import lateral_offset, steady_state
 
 
 # ----------------------------------------------------------------------------- contact law in casadi
@@ -129,11 +129,15 @@ def _rhs_expr(system: CoupledSystem, x_m: float, roughness_at_x, u, op: Operatin
     rough = np.asarray(roughness_at_x, dtype=float)
     V = system.speed_m_s
     yw = ca.mtimes(ca.DM(w.C), X)
-    Fss, inputs = [], []
+    Fss, inputs, turn = [], [], []
     for c in range(2):
         b = N_OUT_PER_CONTACT * c
         k = cp.consts[c]
         g = float(k[GAMMA])
+        # the geometry following the lateral motion (``contact_law.geometry_shift``), as the reference
+        dy = math.cos(g) * yw[b + 1] - math.sin(g) * yw[b + 2] - ca.dot(ca.DM(sy[c]), ey) - op.dy0[c]
+        dxi, dphi, dg = CA.geometry_shift(k, dy)
+        turn.append(dg)
         q = CA.contact_quantities(
             yw[b + 2],
             yw[b + 3],
@@ -143,9 +147,9 @@ def _rhs_expr(system: CoupledSystem, x_m: float, roughness_at_x, u, op: Operatin
             rough[c] * math.cos(g),
             spin_about_normal(g, yw[-2], yw[-1]),
             V,
-            k[XI0],
+            k[XI0] + dxi,
             op.eta0 + k[ETA0C],
-            k[PHI0],
+            k[PHI0] + dphi,
         )
         fx, fy, N, _ = CA.contact_forces(k, *q)
         Fss += [fx, fy, N]
@@ -171,6 +175,8 @@ def _rhs_expr(system: CoupledSystem, x_m: float, roughness_at_x, u, op: Operatin
                     dxf.append(rate if on else ca.SX(0.0))
             if on:
                 F[3 * c], F[3 * c + 1], _ = CA.contact_forces_at(k, inputs[c][0], *uo)
+    for c in range(2):
+        F[3 * c + 1], F[3 * c + 2] = CA.rotate_by(F[3 * c + 1], F[3 * c + 2], turn[c])
     Fv = ca.vertcat(*F)
     dX = ca.mtimes(ca.DM(w.A), X) + ca.mtimes(ca.DM(w.B), Fv) + ca.DM(op.b0)
     om_z, om_y = tp.omega[tp.idx_z], tp.omega[tp.idx_y]
@@ -181,7 +187,7 @@ def _rhs_expr(system: CoupledSystem, x_m: float, roughness_at_x, u, op: Operatin
     ay = gy - ca.mtimes(ca.DM(tp.D_y), vy) - ca.DM(om_y**2) * ey
     dlag = []
     for c in range(2):
-        tau = CA.contact_lag_time(cp.consts[c], F[3 * c + 2])
+        tau = CA.contact_lag_time(cp.consts[c], Fss[3 * c + 2])
         tau_safe = ca.if_else(tau > 0, tau, 1.0)
         for j in range(2):
             dlag.append(ca.if_else(tau > 0, (Fss[3 * c + j] - lag[2 * c + j]) / tau_safe, 0.0))
@@ -200,6 +206,8 @@ class OperatingPoint:
     u0: np.ndarray
     b0: np.ndarray
     eta0: float
+    #: (2,) [m] each contact's lateral wheel-minus-rail displacement there (the geometry's Δy = 0)
+    dy0: tuple[float, float] = (0.0, 0.0)
 
 
 def rhs_function(
@@ -233,7 +241,8 @@ def operating_state(system: CoupledSystem, x_m: float, roughness_at_x=(0.0, 0.0)
             else np.zeros(0),
         ]
     )
-    return OperatingPoint(u0, steady_loads(system, ss), float(ss.eta0))
+    dy0 = lateral_offset(system, ss, ss.eta[:, 0], x_m)
+    return OperatingPoint(u0, steady_loads(system, ss), float(ss.eta0), (float(dy0[0]), float(dy0[1])))
 
 
 # ----------------------------------------------------------------------------- groups of states

@@ -10,6 +10,8 @@ requires ``settings.static_correction = False``.
 State: [X_w (m), η_z, η̇_z, η_y, η̇_y, f_lag (4), x_f (n_f)]; x_f the input-filter states of
 ``non_steady.model: exact_fit`` (``contact_law.TRANSIENT``), [contact][input N, ξ, η, φ][pole]
 (n_f = 2 · 4 · 3, only when a contact has them), ẋ = (u − x)/(τ_i a/V) (frozen without contact).
+The contact geometry follows Δy (``contact_law.geometry_shift``) at every evaluation, where the
+kernel extrapolates it over the step.
 """
 
 from __future__ import annotations
@@ -33,9 +35,11 @@ from .contact_law import (
     contact_lag_time,
     filter_output,
     filter_time,
+    geometry_shift,
+    rotate_by,
 )
 from .run import filter_inputs, roughness_at, steady_loads
-from .steady import contact_law, contact_quantities, steady_state
+from .steady import contact_law, contact_quantities, lateral_offset, steady_state
 
 
 def n_filter_states(system: CoupledSystem) -> int:
@@ -66,6 +70,7 @@ class ReferenceODE:
         self.fit_tau = FIT[list(FIT_OF_INPUT), 0]  # (N_FILTERED, N_POLES) τ_i of each input
         self.fit_c = FIT[list(FIT_OF_INPUT), 1]
         self.gammas = tuple(float(g) for g in system.contact.consts[:, GAMMA])
+        self.dy0 = lateral_offset(system, self.steady, self.steady.eta[:, 0], x0)
 
     def initial_state(self) -> np.ndarray:
         ss = self.steady
@@ -106,7 +111,15 @@ class ReferenceODE:
         g = self.gammas
         rail_n = [rail_normal(g[c], sy[c] @ ey, sz[c] @ ez) for c in range(2)]
         rail_vt = [rail_tangent(g[c], sy[c] @ vy, sz[c] @ vz) for c in range(2)]
-        q = contact_quantities(sys, w.C @ X, rail_n, rail_vt, roughness_at(self.rough, x), self.eta0)
+        yw = w.C @ X
+        q = contact_quantities(sys, yw, rail_n, rail_vt, roughness_at(self.rough, x), self.eta0)
+        # the geometry following the lateral motion (``contact_law.geometry_shift``), continuous in time
+        dg = np.zeros(2)
+        for c in range(2):
+            dy = np.cos(g[c]) * yw[6 * c + 1] - np.sin(g[c]) * yw[6 * c + 2] - sy[c] @ ey - self.dy0[c]
+            dxi, dphi, dg[c] = geometry_shift(cp.consts[c], dy)
+            q[c, 1] += dxi
+            q[c, 3] += dphi
         Fss = contact_law(sys, q)
         F = Fss.copy()
         if self.lagged:
@@ -116,6 +129,8 @@ class ReferenceODE:
             for c in np.flatnonzero(self.filtered):
                 uo = filter_output(uin[c], *xf[c].T, *self.fit_c.T)
                 F[3 * c], F[3 * c + 1], _ = contact_forces_at(cp.consts[c], Fss[3 * c + 2], *uo)
+        for c in range(2):
+            F[3 * c + 1], F[3 * c + 2] = rotate_by(F[3 * c + 1], F[3 * c + 2], dg[c])
         return F, Fss, q, sz, sy
 
     def __call__(self, t, u):
@@ -132,7 +147,7 @@ class ReferenceODE:
         ay = gy - self.D_y @ vy - self.om_y**2 * ey
         dlag = np.zeros(4)
         for c in range(2):
-            tau = contact_lag_time(cp.consts[c], F[3 * c + 2])
+            tau = contact_lag_time(cp.consts[c], Fss[3 * c + 2])
             if tau > 0:
                 dlag[2 * c : 2 * c + 2] = (Fss[3 * c : 3 * c + 2] - lag[2 * c : 2 * c + 2]) / tau
         dxf = np.zeros((2, N_FILTERED, N_POLES))

@@ -79,6 +79,9 @@ class PassResult:
     wear_s_m: np.ndarray  # (n_s,) grid along the track
     wear_depth_m: np.ndarray  # (n_c, n_s) wear depth per pass (positive = removed)
     wall_time_s: float = 0.0
+    #: (n_t, n_c) Δy [m]: the wheel's contact point across its rail from the steady state, what the
+    #: contact geometry follows (0 when it is frozen; None from results written before it existed)
+    lateral_shift_m: np.ndarray | None = None
 
     @property
     def n_contacts(self) -> int:
@@ -107,7 +110,9 @@ class PassResult:
                 "spin_perturbation_rad_s",
                 "wear_s_m",
                 "wear_depth_m",
+                "lateral_shift_m",
             )
+            if getattr(self, k) is not None
         }
         path = Path(out_dir) / "pass.npz"
 

@@ -19,7 +19,8 @@ from ..roughness_profile import RoughnessProfile
 from . import kernel
 from .assembly import CoupledSystem
 from .checks import check_time_step
-from .contact_law import N_FILTERED
+from .contact_frame import to_global
+from .contact_law import GAMMA, N_FILTERED
 from .discretise import conjugate_half
 from .result import ContactInfo, PassInfo, PassResult
 from .steady import contact_quantities
@@ -117,7 +118,7 @@ class PassStepper:
         m = len(conjugate_half(system.wheelset.lam)[0])
         n_out = system.wheelset.C.shape[0]
         self.out = kernel.Samples(
-            mo.t, mo.x, mo.F, mo.aux, mo.creep, mo.uw, mo.ur, mo.rough, mo.Z[:, 0, :m], mo.w[:, 0, :n_out]
+            mo.t, mo.x, mo.F, mo.aux, mo.creep, mo.uw, mo.ur, mo.rough, mo.Z[:, 0, :m], mo.w[:, 0, :n_out], mo.dy
         )
         self.Z = self._multi.Z[0, :m]
         self.F = self._multi.F
@@ -268,11 +269,13 @@ def _chunk(system: CoupledSystem, o: kernel.Samples) -> dict:
         "xi": o.creep[:, :, 0],
         "eta": o.creep[:, :, 1],
         "phi_1_m": o.creep[:, :, 2],
-        "wheel_disp_m": o.uw,
+        # the kernel's wheel rows are in the contact frames: the recorded displacement is global
+        "wheel_disp_m": to_global(o.uw.reshape(len(o.t), 6), system.contact.consts[:, GAMMA]).reshape(-1, 2, 3),
         "rail_disp_m": o.ur,
         "roughness_m": o.rough,
         "q": _q_of(system, o.Z),
         "spin_perturbation_rad_s": o.w[:, -2],
+        "lateral_shift_m": o.dy,
     }
 
 

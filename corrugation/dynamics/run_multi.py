@@ -33,7 +33,7 @@ from .run import (
     step_through,
     wear_along_rail,
 )
-from .steady import steady_state, track_shapes
+from .steady import lateral_offset, steady_state, track_shapes
 from .vehicle_system import N_JOURNAL, VehicleSystem
 
 
@@ -203,6 +203,12 @@ class VehiclePassStepper:
         self.fj_prev = np.zeros((W, 6))
         self.wj = np.zeros((W, N_JOURNAL))
         self.f_limit = 1e3 * max(max(s.vehicle.axle_load_n / 2 for s in vsys.systems), 1.0)
+        self.dy0 = np.concatenate(
+            [lateral_offset(s, ss, eta, x0 - d) for s, ss, d in zip(vsys.systems, self.steady, vsys.offset_m)]
+        )
+        self.dy = np.zeros(2 * W)
+        self.dy_prev = np.zeros(2 * W)
+        self.FL = self.F.copy()
         self.rough_vals = np.ascontiguousarray(roughness.values_m)
         self.n_iter = np.zeros(1, dtype=np.int64)
         n = n_steps // self.sample_every
@@ -211,6 +217,7 @@ class VehiclePassStepper:
             t=np.zeros(n), x=np.zeros(n), F=np.zeros((n, 6 * W)), aux=np.zeros((n, 6 * W)),
             creep=np.zeros((n, nc, 3)), uw=np.zeros((n, nc, 3)), ur=np.zeros((n, nc, 3)), rough=np.zeros((n, nc)),
             Z=np.zeros((n, W, m), complex), w=np.zeros((n, W, self.Cw.shape[1])), fj=np.zeros((n, W, 6)),
+            dy=np.zeros((n, nc)),
         )  # fmt: skip
         self.done = 0
         self.sampled = 0
@@ -233,11 +240,11 @@ class VehiclePassStepper:
             km.MultiWheelsetArrays(self.E, self.P1, self.P2, self.Bt, self.b0t, self.Cw, self.Sw,
                                    np.asarray(self.vsys.offset_m, float), self.wjs),
             km.MultiTrackArrays(self.tz, self.ty, tp.node_x, tp.res_x[0], tp.res_x[1] - tp.res_x[0], self.res_z),
-            km.MultiContactArrays(self._consts(), self.eta0, self.f_limit, FIT),
+            km.MultiContactArrays(self._consts(), self.eta0, self.f_limit, FIT, self.dy0),
             RoughnessArrays(self.roughness.s0_m, self.roughness.ds_m, self.rough_vals),
             km.FrameArrays(self.Ef, self.P1f, self.P2f, self.Btf, self.Cf, self.frame_of),
             km.MultiState(self.Z, self.Zz, self.Zy, self.F, self.F_prev, self.fss, self.n_iter, self.xf, self.uf,
-                          self.Zfr, self.fj, self.fj_prev, self.wj),
+                          self.Zfr, self.fj, self.fj_prev, self.wj, self.dy, self.dy_prev, self.FL),
             views,
         )  # fmt: skip
         if status != 0:
@@ -291,6 +298,7 @@ def _wheelset_chunk(vsys: VehicleSystem, o: km.MultiSamples, w: int) -> dict:
         "roughness_m": o.rough[:, sl],
         "q": _q_of(s, o.Z[:, w, : len(keep)]) if nw else np.zeros((len(o.t), 0)),
         "spin_perturbation_rad_s": o.w[:, w, 12],
+        "lateral_shift_m": o.dy[:, sl],
     }
 
 

@@ -59,6 +59,19 @@ def track_shapes(system: CoupledSystem, x: float):
     return sz, sy
 
 
+def lateral_offset(system, ss, eta: np.ndarray, x: float) -> np.ndarray:
+    """Each contact's lateral displacement of the wheel's contact point minus the rail's, along the
+    global y [m] (2,), in the steady state ``ss`` with the track at η (n_t,) and the contact at x
+    [m]: the reference of the geometry's Δy (``contact_law.geometry_shift``)."""
+    _, sy = track_shapes(system, x)
+    yw = system.wheelset.C @ ss.X
+    out = np.empty(2)
+    for c, g in enumerate(system.contact.consts[:, GAMMA]):
+        u_t, u_n = yw[6 * c + 1], yw[6 * c + 2]
+        out[c] = np.cos(g) * u_t - np.sin(g) * u_n - sy[c] @ eta
+    return out
+
+
 def contact_quantities(system: CoupledSystem, yw, rail_n, rail_vt, rough, eta0=0.0) -> np.ndarray:
     """(δ, ξ, η, φ) per contact (2, 4), as in the kernel (``contact_law.contact_quantities``).
 

@@ -398,7 +398,7 @@ _SAMPLE_FIELDS = ("t_s", "x_m") + CONTACT_SCALARS + CONTACT_VECTORS + ("q", "spi
 
 def result_chunk(result: PassResult, start: int = 0, stop: int | None = None) -> dict[str, np.ndarray]:
     """Samples ``start:stop`` of a finished result, in the form ``on_samples`` receives."""
-    return {k: getattr(result, k)[start:stop] for k in _SAMPLE_FIELDS}
+    return {k: getattr(result, k)[start:stop] for k in _SAMPLE_FIELDS if getattr(result, k) is not None}
 
 
 def write_pass_mcap(result: PassResult, path: str | os.PathLike, *, chunk_samples: int = 4096, **kw) -> Path:

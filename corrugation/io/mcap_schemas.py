@@ -10,7 +10,9 @@ from . import foxglove_scene
 from .foxglove_scene import wheelset_groups  # noqa: F401  (the recording's wheelset layout, for readers)
 
 # Fields of a contact sample, (PassResult / chunk field name, per-contact shape).
-CONTACT_SCALARS = ("normal_force_n", "fx_n", "fy_n", "mz_nm", "xi", "eta", "phi_1_m", "roughness_m")
+CONTACT_SCALARS = (
+    "normal_force_n", "fx_n", "fy_n", "mz_nm", "xi", "eta", "phi_1_m", "roughness_m", "lateral_shift_m",
+)  # fmt: skip
 CONTACT_VECTORS = ("wheel_disp_m", "rail_disp_m")
 
 _NUM = {"type": ["number", "null"]}

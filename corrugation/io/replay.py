@@ -14,6 +14,8 @@ file sink only — no viewer, no network. Entity paths (all on the timeline ``ti
 - ``/creepage/<contact>/{xi,eta,phi_1_m}`` — Scalars [-, -, 1/m].
 - ``/roughness/<contact>`` — Scalars [m].
 - ``/displacement/<contact>/{wheel,rail}_{x,y,z}_m`` — Scalars [m] (not amplified).
+- ``/displacement/<contact>/lateral_shift_m`` — Scalars [m]: the wheel's contact point across its rail
+  from the steady state, what the contact geometry follows (recordings since the geometry follows).
 - ``/wheelset/spin_perturbation_rad_s`` — Scalars [rad/s].
 - ``/wear/<rail>`` — static BarChart of wear depth [m] along s [m].
 
@@ -326,8 +328,13 @@ def _log_contact(
     idx = _decimate(n, every)
     t = cs.t_s[idx]
     for k, y in cs.scalars.items():
-        group = "roughness" if k == "roughness_m" else ("creepage" if k in ("xi", "eta", "phi_1_m") else "forces")
-        _scalars(rec, f"/roughness/{name}" if group == "roughness" else f"/{group}/{name}/{k}", t, y[idx])
+        if k == "roughness_m":
+            _scalars(rec, f"/roughness/{name}", t, y[idx])
+        elif k == "lateral_shift_m":  # the contact point across the rail (what the geometry follows)
+            _scalars(rec, f"/displacement/{name}/lateral_shift_m", t, y[idx])
+        else:
+            group = "creepage" if k in ("xi", "eta", "phi_1_m") else "forces"
+            _scalars(rec, f"/{group}/{name}/{k}", t, y[idx])
     for k, v in cs.vectors.items():
         who = k.split("_")[0]  # wheel / rail
         for a, axis in enumerate("xyz"):

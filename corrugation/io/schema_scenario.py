@@ -224,6 +224,11 @@ class CurveSchema(StrictModel):
     running_gear: RunningGearSchema = Field(default_factory=RunningGearSchema)
     wheelset: Literal["leading", "trailing"] = Field(default="leading", description="the bogie wheelset the pass runs")
     creep_law: Literal["she", "kalker"] = Field(default="she", description="creep law of the curving solution")
+    contact_geometry: Literal["follow", "frozen"] = Field(
+        default="follow",
+        description="follow: rolling radius, contact angle and spin follow the wheelset's lateral motion "
+        "(first order about the curving position); frozen: fixed there",
+    )
 
     @model_validator(mode="after")
     def _trailing_needs_bogie(self):

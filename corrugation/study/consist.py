@@ -205,6 +205,8 @@ def merge_consist(cs: ConsistSystem, results) -> object:
         cat[key] = np.concatenate([getattr(p, key) for p in parts], axis=1)[:, order]
     for key in ("wheel_disp_m", "rail_disp_m"):
         cat[key] = np.concatenate([getattr(p, key) for p in parts], axis=1)[:, order]
+    if all(p.lateral_shift_m is not None for p in parts):
+        cat["lateral_shift_m"] = np.concatenate([p.lateral_shift_m for p in parts], axis=1)[:, order]
     wear = np.concatenate(
         [np.array([np.interp(first.wear_s_m, p.wear_s_m, d) for d in p.wear_depth_m]) for p in parts], axis=0
     )[order]

@@ -21,13 +21,24 @@ The pass's steady state then solves its spin and lateral offset η0 with these o
 loads equal the curving's, it reproduces the curving creepages (η0 = 0, no spin change); otherwise the
 difference ξ_high − ξ_low is kept exactly and the common parts adjust to the pass's loads.
 When a side has two loaded contacts (tread and flange apart) the pass takes the more loaded one.
-The contact geometry is frozen at the quasi-static position for the whole pass.
+With ``curve.contact_geometry: follow`` (the default) the contacts' geometry follows the wheelset's
+lateral motion in the pass to first order about the quasi-static position (:class:`GeometryRates`,
+``contact_law.DXI_DY`` …): the rates are central differences over y ± 0.1 mm of the profile contact at
+the curving's yaw, each side at its curving load, on the branch of the picked contact (nearest wheel
+contact point), of the curving's own creepage and spin formulas. A contact whose angle changes by
+more than :data:`MAX_TURN_RAD` across the stencil sits on a jump of the profile contact (the
+tread–flange transition, where the load moves between two contacts): no first-order expansion
+describes it (its rates grow as 1/step), so its geometry stays frozen and ``summary.json`` says so
+(``curve.geometry_rates.<side>.follows``). ``frozen`` keeps every contact's geometry fixed.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
+
+from scipy.optimize import brentq
 
 from ..contact.geometry import ContactPointGeometry
 from ..contact.model import ContactModel
@@ -41,7 +52,15 @@ from ..io.schema_profile import STANDARD_PROFILES, load_profile
 from ..io.schema_scenario import CurveSchema
 from ..profiles.track import TrackSetup, parse_inclination
 
-__all__ = ["CurveSetup", "FixedContactPoint", "curve_geometry", "solve_curve", "apply_curve_consts"]
+__all__ = [
+    "CurveSetup",
+    "FixedContactPoint",
+    "GeometryRates",
+    "curve_geometry",
+    "geometry_rates",
+    "solve_curve",
+    "apply_curve_consts",
+]
 
 
 @dataclass(frozen=True)
@@ -54,6 +73,80 @@ class FixedContactPoint:
         return self.point
 
 
+#: half step [m] of the central differences of the contact geometry (the profile search's lateral grid)
+RATE_STEP_M = 1e-4
+#: largest change of the contact angle across the stencil [rad] for which the geometry follows (the
+#: first-order turn of the force, f_t − N Δγ, is then within Δγ²/2 ≈ 0.5 % of the exact rotation)
+MAX_TURN_RAD = 0.1
+
+
+@dataclass(frozen=True)
+class GeometryRates:
+    """First-order rates of one contact's geometry per lateral displacement y of the wheelset [per m]:
+    rolling radius dr/dy [-], contact angle dγ/dy [rad/m] (γ the frame's angle), the curving
+    creepage's dξ/dy [1/m] (rolling radius and path radius) and spin's dφ/dy [1/m²]."""
+
+    rolling_radius: float = 0.0
+    gamma_rad_m: float = 0.0
+    xi_1_m: float = 0.0
+    phi_1_m2: float = 0.0
+    #: the contact angle's change across the stencil [rad]; beyond :data:`MAX_TURN_RAD` the contact
+    #: sits on a jump of the profile contact (tread to flange) that no first-order expansion describes
+    turn_rad: float = 0.0
+
+    @property
+    def smooth(self) -> bool:
+        return abs(self.turn_rad) <= MAX_TURN_RAD
+
+
+def geometry_rates(geometry, ws, contact: ContactState, radius_m: float, r0: float, step_m: float = RATE_STEP_M):
+    """:class:`GeometryRates` of ``contact`` (of wheelset state ``ws``) by central differences over
+    y ± ``step_m`` of the profile contact *at the side's load* (module docstring): at each y the
+    approach is solved so that the side's contacts carry what they carry in the curving (a fixed
+    approach would measure the penetration's change with y, which the pass's contact frame already
+    has). ``r0`` the nominal rolling radius [m]."""
+    sg = 1.0 if contact.side == "high" else -1.0
+    side = 0 if contact.side == "high" else 1
+    load = sum(c.normal_force_n for c in ws.side(contact.side))
+    with_r = abs(contact.phi_1_m + math.sin(contact.gamma_rad) / contact.rolling_radius_m) > 1e-12
+    vals = []
+    for dy in (step_m, -step_m):
+        y = ws.y_m + dy
+
+        def pts_at(d, y=y):
+            app = list(ws.approach_m)
+            app[side] = d
+            return geometry.points(y, ws.yaw_rad, tuple(app))[side]
+
+        def excess(d):
+            return sum(p.normal_force_n for p in pts_at(d)) - load
+
+        d0 = ws.approach_m[side]
+        lo, hi = d0 - 2e-4, d0 + 2e-4
+        while excess(hi) < 0.0 and hi < d0 + 5e-3:
+            hi += 5e-4
+        while excess(lo) > 0.0 and lo > d0 - 5e-3:
+            lo -= 5e-4
+        if excess(lo) > 0.0 or excess(hi) < 0.0:
+            raise ConfigError(
+                f"curve: no approach carries the {contact.side}-rail load within {step_m * 1e3:g} mm of y"
+            )
+        pts = pts_at(brentq(excess, lo, hi, xtol=1e-12))
+        if math.isfinite(contact.wheel_contact_y_m):
+            p = min(pts, key=lambda q: abs(q.wheel_contact_y_m - contact.wheel_contact_y_m))
+        else:
+            p = pts[min(contact.index, len(pts) - 1)]
+        g = sg * p.contact_angle_rad
+        r = p.rolling_radius_m
+        xi = (radius_m + y + sg * p.lateral_m) / radius_m - (1.0 + ws.spin_creepage) * r / r0
+        # the curving's spin carries −cos γ / R when it counts the yaw rate of the curve (``_contacts``)
+        phi = -math.sin(g) / r - (math.cos(g) / radius_m if with_r else 0.0)
+        vals.append((r, g, xi, phi))
+    (r1, g1, x1, p1), (r2, g2, x2, p2) = vals
+    d = 2.0 * step_m
+    return GeometryRates((r1 - r2) / d, (g1 - g2) / d, (x1 - x2) / d, (p1 - p2) / d, g1 - g2)
+
+
 @dataclass(frozen=True)
 class CurveSetup:
     """The curving result and what the pass takes from it (contacts ordered left/high, right/low)."""
@@ -62,6 +155,8 @@ class CurveSetup:
     wheelset_index: int
     contacts: tuple[ContactState, ContactState]
     lateral_force_n: float  # what the picked contacts' lateral creep forces carry (the vertical-frame pass)
+    #: (left, right) first-order geometry rates; None: the geometry frozen (``curve.contact_geometry``)
+    rates: tuple[GeometryRates, GeometryRates] | None = None
 
     @property
     def wheelset(self):
@@ -95,6 +190,20 @@ class CurveSetup:
             "frame_yaw_rad": None if r.frame_yaw_rad != r.frame_yaw_rad else r.frame_yaw_rad,
             "contacts": {
                 side: {k: float(getattr(c, k)) for k in keys} for side, c in zip(("left", "right"), self.contacts)
+            },
+            "contact_geometry": "frozen" if self.rates is None else "follow",
+            "geometry_rates": None
+            if self.rates is None
+            else {
+                side: {
+                    "follows": g.smooth,
+                    "contact_angle_change_rad": g.turn_rad,
+                    "drolling_radius_dy": g.rolling_radius,
+                    "dgamma_dy_rad_m": g.gamma_rad_m,
+                    "dxi_dy_1_m": g.xi_1_m,
+                    "dphi_dy_1_m2": g.phi_1_m2,
+                }
+                for side, g in zip(("left", "right"), self.rates)
             },
             "pass_axle_box": None
             if pass_loads is None
@@ -230,12 +339,24 @@ def solve_curve(
         picks.append(max(cs, key=lambda c: c.normal_force_n))
     # the pass's lateral force: what its contacts' lateral creep forces carry in the steady state
     lateral = -sum(c.ft_n for c in picks)
-    return CurveSetup(res, i, (picks[0], picks[1]), float(lateral))
+    rates = None
+    if curve.contact_geometry == "follow":
+        try:
+            rates = tuple(geometry_rates(geometry, ws, c, cp.radius_m, geometry.nominal_radius_m) for c in picks)
+        except ConfigError as exc:
+            raise ConfigError(f"{where}: {exc}") from None
+        except CorrugationError as exc:
+            raise ConfigError(f"{where}: curve: contact geometry near the curving position: {exc}") from None
+    return CurveSetup(res, i, (picks[0], picks[1]), float(lateral), rates)
 
 
 def apply_curve_consts(consts, setup: CurveSetup) -> None:
-    """Write PHI0, XI0 and ETA0C of the (left, right) contacts into the pass's ``ContactPart.consts``."""
-    for k, c in zip(consts, setup.contacts):
+    """Write PHI0, XI0 and ETA0C of the (left, right) contacts into the pass's ``ContactPart.consts``,
+    and the geometry's rates (``DXI_DY``, ``DPHI_DY``, ``DGAMMA_DY``) when it follows."""
+    for i, (k, c) in enumerate(zip(consts, setup.contacts)):
         k[col.PHI0] = c.phi_1_m
         k[col.XI0] = c.xi
         k[col.ETA0C] = c.eta
+        if setup.rates is not None and setup.rates[i].smooth:
+            g = setup.rates[i]
+            k[col.DXI_DY], k[col.DPHI_DY], k[col.DGAMMA_DY] = g.xi_1_m, g.phi_1_m2, g.gamma_rad_m

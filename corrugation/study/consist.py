@@ -113,8 +113,15 @@ def point_flexibility_m_n(tm, x_m: float) -> float:
     return modal + float(tm.static_residual(x_m, [x_m], "left", "left", "z")[0])
 
 
-def bogie_window(models, bogie: BogieParams, op: OperatingParams, names, x_range, contact_models) -> VehicleSystem:
-    """The window of one bogie at the operating point ``op`` (driven axles; trailer axles roll free)."""
+def bogie_window(
+    models, bogie: BogieParams, op: OperatingParams, names, x_range, contact_models, curve=None
+) -> VehicleSystem:
+    """The window of one bogie at the operating point ``op`` (driven axles; trailer axles roll free).
+
+    ``curve``: the curving's :class:`~.curve_setup.CurveSetup` of each axle (front first), or None on
+    tangent track: each wheelset then takes its own curving contacts, creepages and geometry rates and
+    its axle boxes the loads of its curving contact forces (``CurveSetup.pass_loads`` at the axle load
+    of the bogie's statics), as the single-wheelset pass on a curve does."""
     ws = models.wheelset
     r0 = float(np.mean([abs(cp.r) for cp in ws.contact_points.values()]))
     bogie_m = replace(bogie, axles=tuple(replace(a, wheelset_mass_kg=ws.mass_kg) for a in bogie.axles))
@@ -136,14 +143,23 @@ def bogie_window(models, bogie: BogieParams, op: OperatingParams, names, x_range
     offsets = [max(xs) - x for x in xs]
     frame = bogie_frame(bogie, tuple(range(len(xs))), r0)
     n = len(xs)
-    return build_vehicle_system(
-        [ws] * n, models.track, [contact_models] * n, vehicles, ops, models.settings(), x_range, offsets, names,
-        frames=(frame,),
-    )  # fmt: skip
+    cms = [contact_models] * n
+    if curve is not None:
+        cms = [c.contact_models(contact_models[0].params) for c in curve]
+        ops = [replace(o, **models.curve_pass_loads(c, v.axle_load_n)) for o, c, v in zip(ops, curve, vehicles)]
+    vsys = build_vehicle_system(
+        [ws] * n, models.track, cms, vehicles, ops, models.settings(), x_range, offsets, names, frames=(frame,)
+    )
+    if curve is not None:
+        from .curve_setup import apply_curve_consts
+
+        for s, c in zip(vsys.systems, curve):
+            apply_curve_consts(s.contact.consts, c)
+    return vsys
 
 
-def build_consist(models, consist, op: OperatingParams, x_range, contact_models) -> ConsistSystem:
-    """The windows of a bogie or a train at ``op``."""
+def build_consist(models, consist, op: OperatingParams, x_range, contact_models, curve=None) -> ConsistSystem:
+    """The windows of a bogie or a train at ``op``; ``curve``: a bogie's curving setups (:func:`bogie_window`)."""
     bogies = [consist] if isinstance(consist, BogieParams) else [b for b, _ in consist.bogie_positions()]
     names, k = [], 1
     for b in bogies:
@@ -153,7 +169,7 @@ def build_consist(models, consist, op: OperatingParams, x_range, contact_models)
     for b, nm in zip(bogies, names):
         groups.setdefault(b, []).append(nm)
     windows = tuple(
-        ConsistWindow(bogie_window(models, b, op, copies[0], x_range, contact_models), tuple(copies))
+        ConsistWindow(bogie_window(models, b, op, copies[0], x_range, contact_models, curve), tuple(copies))
         for b, copies in groups.items()
     )
     kind = "bogie" if isinstance(consist, BogieParams) else "train"

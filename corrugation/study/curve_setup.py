@@ -277,14 +277,18 @@ def curve_geometry(curve: CurveSchema, base: Path, where: str) -> ProfileGeometr
         raise ConfigError(f"{where}: curve.profiles: {exc}") from None
 
 
-def running_gear(curve: CurveSchema, vehicle: VehicleParams, r0: float, torque_nm: float) -> RunningGear:
+def running_gear(
+    curve: CurveSchema, vehicle: VehicleParams, r0: float, torque_nm: float, semi_wheelbase_m: float | None = None
+) -> RunningGear:
+    """The curving's running gear from ``curve.running_gear`` and the vehicle (defaults of the primary
+    suspension); ``semi_wheelbase_m`` [m] a bogie vehicle's own half wheelbase (else the curve's)."""
     g = curve.running_gear
     m_total = vehicle.axle_load_n / vehicle.gravity_m_s2
     return RunningGear(
         wheelset_mass_kg=g.wheelset_mass_kg,
         sprung_mass_kg=m_total - g.wheelset_mass_kg,
         cg_height_m=g.cg_height_m,
-        semi_wheelbase_m=g.semi_wheelbase_m,
+        semi_wheelbase_m=g.semi_wheelbase_m if semi_wheelbase_m is None else semi_wheelbase_m,
         primary_lateral_stiffness_n_m=(
             g.primary_lateral_stiffness_n_m
             if g.primary_lateral_stiffness_n_m is not None
@@ -307,8 +311,12 @@ def solve_curve(
     contact: ContactParams,
     op: OperatingParams,
     where: str,
-) -> CurveSetup:
-    """Curving at the operating point ``op`` (speed, torque) → :class:`CurveSetup`."""
+    semi_wheelbase_m: float | None = None,
+    indices: tuple[int, ...] | None = None,
+) -> tuple[CurveSetup, ...]:
+    """Curving at the operating point ``op`` (speed, torque) → the :class:`CurveSetup` of the running
+    gear's wheelsets ``indices`` (front = 0; default: the one ``curve.wheelset`` names, which a
+    single-wheelset pass runs); ``semi_wheelbase_m``: a bogie vehicle's (:func:`running_gear`)."""
     if curve.running_gear.wheelset_mass_kg * vehicle.gravity_m_s2 >= vehicle.axle_load_n:
         raise ConfigError(
             f"{where}: curve.running_gear.wheelset_mass_kg = {curve.running_gear.wheelset_mass_kg}; expected less "
@@ -322,27 +330,36 @@ def solve_curve(
         torque = float(op.tangential_force_n) * geometry.nominal_radius_m
     else:
         torque = op.traction_torque_nm
-    gear = running_gear(curve, vehicle, geometry.nominal_radius_m, torque)
+    gear = running_gear(curve, vehicle, geometry.nominal_radius_m, torque, semi_wheelbase_m)
     try:
         res = solve_curving(
             geometry, cp, gear, curve.running_gear.wheelsets, curve.creep_law, contact.friction_coefficient
         )
     except CorrugationError as exc:
         raise ConfigError(f"{where}: curve: {exc}") from None
-    i = 1 if curve.wheelset == "trailing" else 0
+    if indices is None:
+        indices = (1 if curve.wheelset == "trailing" else 0,)
+    return tuple(
+        _wheelset_setup(res, i, geometry, cp.radius_m, curve.contact_geometry == "follow", where) for i in indices
+    )
+
+
+def _wheelset_setup(res: CurvingResult, i: int, geometry, radius_m: float, follow: bool, where: str) -> CurveSetup:
+    """The :class:`CurveSetup` of wheelset ``i`` of the curving result ``res``."""
     ws = res.wheelsets[i]
+    name = "trailing" if i == 1 else "leading"
     picks = []
     for side in ("high", "low"):
         cs = ws.side(side)
         if not cs:
-            raise ConfigError(f"{where}: curve: the {side}-rail wheel of the {curve.wheelset} wheelset lifts off")
+            raise ConfigError(f"{where}: curve: the {side}-rail wheel of the {name} wheelset lifts off")
         picks.append(max(cs, key=lambda c: c.normal_force_n))
     # the pass's lateral force: what its contacts' lateral creep forces carry in the steady state
     lateral = -sum(c.ft_n for c in picks)
     rates = None
-    if curve.contact_geometry == "follow":
+    if follow:
         try:
-            rates = tuple(geometry_rates(geometry, ws, c, cp.radius_m, geometry.nominal_radius_m) for c in picks)
+            rates = tuple(geometry_rates(geometry, ws, c, radius_m, geometry.nominal_radius_m) for c in picks)
         except ConfigError as exc:
             raise ConfigError(f"{where}: {exc}") from None
         except CorrugationError as exc:

@@ -222,7 +222,7 @@ def write_growth_outputs(
             "no band grows: no band that starts above the noise floor and is resolved by the "
             "record has a positive growth rate"
         ),
-        curve=(lambda c: None if c is None else c.summary(models.curve_pass_loads(c)))(models.curve_setup()),
+        curve=models.curve_summary(),
         axles_per_pass=int(setup.axles_per_pass) if len(set(setup.axles)) == 1 else list(setup.axles),
         wheelset_wear=history.wheelset_wear,
     )

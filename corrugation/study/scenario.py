@@ -73,11 +73,7 @@ class ScenarioModels:
             from .curve_setup import curve_geometry
 
             cg = curve_geometry(s.curve, sc.base, str(sc.path))
-            if consist is not None:
-                raise ConfigError(
-                    f"{sc.path}: curve: runs one wheelset through the quasi-static curving solution; a bogie or "
-                    "train vehicle file is for tangent track (curving of a whole bogie in the pass is not modelled)"
-                )
+            _check_curve_consist(consist, s.curve, s.operating, f"{sc.path}: vehicle {p.name!r}")
         return ScenarioModels(sc, ws, tm, cparams, veh, wl, cg, consist=consist)
 
     # ------------------------------------------------------------------ one pass
@@ -124,10 +120,9 @@ class ScenarioModels:
         wheelset, track and contact models."""
         p, sets = self.scenario.ref(ref)
         consist = _load_consist(p, sets)
-        if consist is not None and self.curve_geometry is not None:
-            raise ConfigError(
-                f"{self.scenario.path}: a traffic vehicle {p.name!r} is a bogie or train; curve: runs one wheelset"
-            )
+        if self.curve_geometry is not None:
+            s = self.scenario.schema
+            _check_curve_consist(consist, s.curve, s.operating, f"{self.scenario.path}: traffic vehicle {p.name!r}")
         veh = load_vehicle(p, sets) if consist is None else _lead_axle_vehicle(consist)
         return replace(self, vehicle=veh, consist=consist, _curve_cache={})
 
@@ -148,7 +143,16 @@ class ScenarioModels:
         return consist_length_m(self.consist)
 
     def curve_setup(self, operating: OperatingParams | None = None):
-        """The quasi-static curving of the scenario's curve at ``operating`` (cached), or None on tangent track."""
+        """The quasi-static curving of the scenario's curve at ``operating`` (cached): the setup of the
+        wheelset ``curve.wheelset`` names (the one a single-wheelset pass runs), or None on tangent track."""
+        setups = self.curve_setups(operating)
+        if setups is None:
+            return None
+        return setups[1] if self.scenario.schema.curve.wheelset == "trailing" and self.consist is None else setups[0]
+
+    def curve_setups(self, operating: OperatingParams | None = None):
+        """Every wheelset's :class:`~.curve_setup.CurveSetup` of the curving at ``operating`` (cached;
+        front first): the pass's wheelset for one wheelset, both for a bogie. None on tangent track."""
         if self.curve_geometry is None:
             return None
         op = operating or operating_of(self.scenario)
@@ -159,20 +163,42 @@ class ScenarioModels:
         if key not in self._curve_cache:
             from .curve_setup import solve_curve
 
-            self._curve_cache[key] = solve_curve(
-                self.scenario.schema.curve, self.curve_geometry, self.vehicle, self.contact_params, op,
-                str(self.scenario.path),
+            curve = self.scenario.schema.curve
+            if self.consist is None:
+                i = 1 if curve.wheelset == "trailing" else 0
+                half, indices = None, (i,)
+            else:  # a bogie (``_check_curve_consist``): its own wheelbase, both wheelsets
+                xs = [a.x_m for a in self.consist.axles]
+                half, indices = 0.5 * (max(xs) - min(xs)), (0, 1)
+            got = solve_curve(
+                curve, self.curve_geometry, self.vehicle, self.contact_params, op, str(self.scenario.path),
+                semi_wheelbase_m=half, indices=indices,
             )  # fmt: skip
+            self._curve_cache[key] = got if self.consist is not None else (got[0],) * 2
         return self._curve_cache[key]
 
-    def curve_pass_loads(self, curve) -> dict:
+    def curve_pass_loads(self, curve, axle_load_n: float | None = None) -> dict:
         """The axle-box loads of the pass on the curve ``curve`` (``CurveSetup.pass_loads``) for this
-        scenario's contact frames, wheelset contact points and vehicle."""
+        scenario's contact frames, wheelset contact points and vehicle; ``axle_load_n`` [N] that
+        wheelset's own static axle load (a bogie's, from its frame statics; default the vehicle's)."""
         ws = self.wheelset
         pts = [ws.contact_points[n].xyz[1:] for n in assign_rails(ws)[0]]
-        return curve.pass_loads(
-            self.settings().contact_frame, pts, self.vehicle.journal_half_span_m, self.vehicle.axle_load_n
-        )
+        load = self.vehicle.axle_load_n if axle_load_n is None else axle_load_n
+        return curve.pass_loads(self.settings().contact_frame, pts, self.vehicle.journal_half_span_m, load)
+
+    def curve_summary(self) -> dict | None:
+        """``summary.json``'s ``curve``: the curving and the pass's wheelset (both of a bogie's, under
+        ``pass_wheelsets``), or None on tangent track."""
+        setups = self.curve_setups()
+        if setups is None:
+            return None
+        out = self.curve_setup().summary(self.curve_pass_loads(self.curve_setup()))
+        if self.consist is not None:
+            keys = ("wheelset", "contacts", "contact_geometry", "geometry_rates")
+            out["pass_wheelsets"] = {
+                f"ws{i + 1}": {k: v for k, v in c.summary(None).items() if k in keys} for i, c in enumerate(setups)
+            }
+        return out
 
     def pass_system(self, operating: OperatingParams | None = None) -> tuple[CoupledSystem, float]:
         """The coupled system of one pass at ``operating`` and the leading contact's start x0 [m]:
@@ -184,7 +210,7 @@ class ScenarioModels:
 
             cms = (ContactModel(self.contact_params), ContactModel(self.contact_params))
             x_range = (x0 - self.window_length_m() - 0.05, x1 + 0.05)
-            return build_consist(self, self.consist, op, x_range, cms), x0
+            return build_consist(self, self.consist, op, x_range, cms, self.curve_setups(op)), x0
         curve = self.curve_setup(op)
         if curve is None:
             cms = (ContactModel(self.contact_params), ContactModel(self.contact_params))
@@ -216,6 +242,31 @@ class ScenarioModels:
 
     def initial_roughness(self) -> RoughnessProfile:
         return roughness_from_schema(self.scenario, self.scenario.schema.roughness, float(self.track.fe.node_x_m[-1]))
+
+
+def _check_curve_consist(consist, curve, operating, where: str) -> None:
+    """A curve runs one wheelset or a two-axle bogie; the curving applies one longitudinal force to every
+    axle, so a bogie's axles must all be driven unless the operating point has none."""
+    from ..vehicle.params import BogieParams
+
+    if consist is None:
+        return
+    if not isinstance(consist, BogieParams):
+        raise ConfigError(
+            f"{where} is a train; curve: runs one wheelset or one bogie through the quasi-static curving solution "
+            "(a train's bogies curve each on their own: run one of its bogie files)"
+        )
+    if len(consist.axles) != 2 or curve.running_gear.wheelsets != 2:
+        raise ConfigError(
+            f"{where}: curve: a bogie vehicle curves as a two-axle bogie; it has {len(consist.axles)} axles and "
+            f"curve.running_gear.wheelsets = {curve.running_gear.wheelsets} (expected 2 and 2)"
+        )
+    drives = operating.traction_torque_nm != 0.0 or operating.longitudinal in ("force", "creepage")
+    if drives and any(a.drivetrain is None for a in consist.axles):
+        raise ConfigError(
+            f"{where}: curve: the curving applies the operating point's longitudinal force to every axle, but this "
+            "bogie has trailer axles (no drivetrain): use a motor bogie or traction_torque_nm: 0"
+        )
 
 
 def _load_consist(path, sets):

@@ -157,7 +157,7 @@ def test_metro_curve_braking_scenario_curving():
     from corrugation.study.scenario import operating_of
 
     sc = load_scenario(ROOT / "scenarios" / "metro_curve_braking.yaml")
-    cs = solve_curve(
+    (cs,) = solve_curve(
         sc.schema.curve,
         curve_geometry(sc.schema.curve, sc.base, str(sc.path)),
         load_vehicle(sc.ref(sc.schema.vehicle)[0]),

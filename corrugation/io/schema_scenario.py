@@ -214,9 +214,9 @@ class CurveSchema(StrictModel):
     """A circular curve to the right: the left rail is the high (outer) rail, the right rail the low rail.
 
     The pass then runs one wheelset of the quasi-static curving solution at ``operating.speed_m_s``
-    (``wheelset``), or, with a bogie vehicle file, both wheelsets of the bogie (its wheelbase and primary
-    suspension then make the curving's running gear): the contacts take the profile contact geometry,
-    the steady creepages and the axle-box loads there.
+    (``wheelset``), or, with a bogie or train vehicle file, both wheelsets of every bogie, each bogie
+    through its own curving (its wheelbase and primary suspension then make the running gear): the
+    contacts take the profile contact geometry, the steady creepages and the axle-box loads there.
     """
 
     radius_m: float = Field(ge=10, le=1e5, description="curve radius [m]")

@@ -121,7 +121,7 @@ def bogie_window(
     ``curve``: the curving's :class:`~.curve_setup.CurveSetup` of each axle (front first), or None on
     tangent track: each wheelset then takes its own curving contacts, creepages and geometry rates and
     its axle boxes the loads of its curving contact forces (``CurveSetup.pass_loads`` at the axle load
-    of the bogie's statics), as the single-wheelset pass on a curve does."""
+    of the bogie's statics and its box span), as the single-wheelset pass on a curve does."""
     ws = models.wheelset
     r0 = float(np.mean([abs(cp.r) for cp in ws.contact_points.values()]))
     bogie_m = replace(bogie, axles=tuple(replace(a, wheelset_mass_kg=ws.mass_kg) for a in bogie.axles))
@@ -146,7 +146,7 @@ def bogie_window(
     cms = [contact_models] * n
     if curve is not None:
         cms = [c.contact_models(contact_models[0].params) for c in curve]
-        ops = [replace(o, **models.curve_pass_loads(c, v.axle_load_n)) for o, c, v in zip(ops, curve, vehicles)]
+        ops = [replace(o, **models.curve_pass_loads(c, v)) for o, c, v in zip(ops, curve, vehicles)]
     vsys = build_vehicle_system(
         [ws] * n, models.track, cms, vehicles, ops, models.settings(), x_range, offsets, names, frames=(frame,)
     )
@@ -159,7 +159,8 @@ def bogie_window(
 
 
 def build_consist(models, consist, op: OperatingParams, x_range, contact_models, curve=None) -> ConsistSystem:
-    """The windows of a bogie or a train at ``op``; ``curve``: a bogie's curving setups (:func:`bogie_window`)."""
+    """The windows of a bogie or a train at ``op``; ``curve``: a bogie's curving setups ``curve(bogie)``
+    (:func:`bogie_window`), None on tangent track."""
     bogies = [consist] if isinstance(consist, BogieParams) else [b for b, _ in consist.bogie_positions()]
     names, k = [], 1
     for b in bogies:
@@ -169,7 +170,10 @@ def build_consist(models, consist, op: OperatingParams, x_range, contact_models,
     for b, nm in zip(bogies, names):
         groups.setdefault(b, []).append(nm)
     windows = tuple(
-        ConsistWindow(bogie_window(models, b, op, copies[0], x_range, contact_models, curve), tuple(copies))
+        ConsistWindow(
+            bogie_window(models, b, op, copies[0], x_range, contact_models, None if curve is None else curve(b)),
+            tuple(copies),
+        )
         for b, copies in groups.items()
     )
     kind = "bogie" if isinstance(consist, BogieParams) else "train"

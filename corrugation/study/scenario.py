@@ -150,41 +150,49 @@ class ScenarioModels:
             return None
         return setups[1] if self.scenario.schema.curve.wheelset == "trailing" and self.consist is None else setups[0]
 
-    def curve_setups(self, operating: OperatingParams | None = None):
+    def curve_setups(self, operating: OperatingParams | None = None, bogie=None):
         """Every wheelset's :class:`~.curve_setup.CurveSetup` of the curving at ``operating`` (cached;
-        front first): the pass's wheelset for one wheelset, both for a bogie. None on tangent track."""
+        front first): the pass's wheelset for one wheelset, both wheelsets of ``bogie`` (a
+        ``BogieParams`` of the consist; default its first bogie) for a bogie or a train, each bogie
+        curving on its own (its wheelbase, primary suspension and axle load; a trailer bogie rolls
+        free). None on tangent track."""
         if self.curve_geometry is None:
             return None
         op = operating or operating_of(self.scenario)
+        if self.consist is not None and bogie is None:
+            bogie = _bogies(self.consist)[0]
         key = (
             op.speed_m_s, op.traction_torque_nm, getattr(op, "longitudinal", "torque"),
-            getattr(op, "tangential_force_n", 0.0),
+            getattr(op, "tangential_force_n", 0.0), bogie,
         )  # fmt: skip
         if key not in self._curve_cache:
+            from .consist import trailing_operating
             from .curve_setup import solve_curve
 
             curve = self.scenario.schema.curve
-            if self.consist is None:
+            if bogie is None:
                 i = 1 if curve.wheelset == "trailing" else 0
-                half, indices = None, (i,)
-            else:  # a bogie (``_check_curve_consist``): its own wheelbase, both wheelsets
-                xs = [a.x_m for a in self.consist.axles]
-                half, indices = 0.5 * (max(xs) - min(xs)), (0, 1)
+                half, indices, veh = None, (i,), self.vehicle
+            else:  # a two-axle bogie (``_check_curve_consist``): its own wheelbase, both wheelsets
+                xs = [a.x_m for a in bogie.axles]
+                half, indices, veh = 0.5 * (max(xs) - min(xs)), (0, 1), _lead_axle_vehicle(bogie)
+                if all(a.drivetrain is None for a in bogie.axles):
+                    op = trailing_operating(op)
             got = solve_curve(
-                curve, self.curve_geometry, self.vehicle, self.contact_params, op, str(self.scenario.path),
+                curve, self.curve_geometry, veh, self.contact_params, op, str(self.scenario.path),
                 semi_wheelbase_m=half, indices=indices,
             )  # fmt: skip
-            self._curve_cache[key] = got if self.consist is not None else (got[0],) * 2
+            self._curve_cache[key] = got if bogie is not None else (got[0],) * 2
         return self._curve_cache[key]
 
-    def curve_pass_loads(self, curve, axle_load_n: float | None = None) -> dict:
+    def curve_pass_loads(self, curve, vehicle: VehicleParams | None = None) -> dict:
         """The axle-box loads of the pass on the curve ``curve`` (``CurveSetup.pass_loads``) for this
-        scenario's contact frames, wheelset contact points and vehicle; ``axle_load_n`` [N] that
-        wheelset's own static axle load (a bogie's, from its frame statics; default the vehicle's)."""
+        scenario's contact frames and wheelset contact points; ``vehicle`` that wheelset's own
+        (a bogie axle's: its statics' axle load, its box span; default the scenario's)."""
         ws = self.wheelset
         pts = [ws.contact_points[n].xyz[1:] for n in assign_rails(ws)[0]]
-        load = self.vehicle.axle_load_n if axle_load_n is None else axle_load_n
-        return curve.pass_loads(self.settings().contact_frame, pts, self.vehicle.journal_half_span_m, load)
+        v = vehicle or self.vehicle
+        return curve.pass_loads(self.settings().contact_frame, pts, v.journal_half_span_m, v.axle_load_n)
 
     def curve_summary(self) -> dict | None:
         """``summary.json``'s ``curve``: the curving and the pass's wheelset (both of a bogie's, under
@@ -194,10 +202,13 @@ class ScenarioModels:
             return None
         out = self.curve_setup().summary(self.curve_pass_loads(self.curve_setup()))
         if self.consist is not None:
-            keys = ("wheelset", "contacts", "contact_geometry", "geometry_rates")
-            out["pass_wheelsets"] = {
-                f"ws{i + 1}": {k: v for k, v in c.summary(None).items() if k in keys} for i, c in enumerate(setups)
-            }
+            keys = ("wheelset", "contacts", "contact_geometry", "geometry_rates", "y_m", "yaw_rad")
+            out["pass_wheelsets"] = {}
+            k = 1
+            for b in _bogies(self.consist):
+                for c in self.curve_setups(None, b):
+                    out["pass_wheelsets"][f"ws{k}"] = {key: v for key, v in c.summary(None).items() if key in keys}
+                    k += 1
         return out
 
     def pass_system(self, operating: OperatingParams | None = None) -> tuple[CoupledSystem, float]:
@@ -210,7 +221,8 @@ class ScenarioModels:
 
             cms = (ContactModel(self.contact_params), ContactModel(self.contact_params))
             x_range = (x0 - self.window_length_m() - 0.05, x1 + 0.05)
-            return build_consist(self, self.consist, op, x_range, cms, self.curve_setups(op)), x0
+            curve = None if self.curve_geometry is None else (lambda b: self.curve_setups(op, b))
+            return build_consist(self, self.consist, op, x_range, cms, curve), x0
         curve = self.curve_setup(op)
         if curve is None:
             cms = (ContactModel(self.contact_params), ContactModel(self.contact_params))
@@ -244,29 +256,34 @@ class ScenarioModels:
         return roughness_from_schema(self.scenario, self.scenario.schema.roughness, float(self.track.fe.node_x_m[-1]))
 
 
-def _check_curve_consist(consist, curve, operating, where: str) -> None:
-    """A curve runs one wheelset or a two-axle bogie; the curving applies one longitudinal force to every
-    axle, so a bogie's axles must all be driven unless the operating point has none."""
+def _bogies(consist) -> list:
+    """The bogies of a bogie or train vehicle, front to back."""
     from ..vehicle.params import BogieParams
 
+    return [consist] if isinstance(consist, BogieParams) else [b for b, _ in consist.bogie_positions()]
+
+
+def _check_curve_consist(consist, curve, operating, where: str) -> None:
+    """A curve runs one wheelset, or each two-axle bogie of a bogie or train vehicle through its own
+    curving; the curving applies one longitudinal force to every axle of a bogie, so a bogie is all
+    driven or all trailer (which then rolls free) unless the operating point has no force."""
     if consist is None:
         return
-    if not isinstance(consist, BogieParams):
+    if curve.running_gear.wheelsets != 2:
         raise ConfigError(
-            f"{where} is a train; curve: runs one wheelset or one bogie through the quasi-static curving solution "
-            "(a train's bogies curve each on their own: run one of its bogie files)"
-        )
-    if len(consist.axles) != 2 or curve.running_gear.wheelsets != 2:
-        raise ConfigError(
-            f"{where}: curve: a bogie vehicle curves as a two-axle bogie; it has {len(consist.axles)} axles and "
-            f"curve.running_gear.wheelsets = {curve.running_gear.wheelsets} (expected 2 and 2)"
+            f"{where}: curve: a bogie or train vehicle curves bogie by bogie; curve.running_gear.wheelsets = "
+            f"{curve.running_gear.wheelsets} (expected 2)"
         )
     drives = operating.traction_torque_nm != 0.0 or operating.longitudinal in ("force", "creepage")
-    if drives and any(a.drivetrain is None for a in consist.axles):
-        raise ConfigError(
-            f"{where}: curve: the curving applies the operating point's longitudinal force to every axle, but this "
-            "bogie has trailer axles (no drivetrain): use a motor bogie or traction_torque_nm: 0"
-        )
+    for b in _bogies(consist):
+        if len(b.axles) != 2:
+            raise ConfigError(f"{where}: curve: bogie {b.name!r} has {len(b.axles)} axles; the curving has two")
+        driven = [a.drivetrain is not None for a in b.axles]
+        if drives and any(driven) and not all(driven):
+            raise ConfigError(
+                f"{where}: curve: bogie {b.name!r} has driven and trailer axles; the curving applies one "
+                "longitudinal force to every axle of a bogie (use a bogie with all axles driven, or none)"
+            )
 
 
 def _load_consist(path, sets):

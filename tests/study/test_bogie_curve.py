@@ -79,33 +79,51 @@ def test_bogie_curve_scenario_runs_end_to_end(tmp_path):
     assert rails == {"left", "right"}
 
 
-@pytest.mark.parametrize(
-    "vehicle, torque, needle",
-    [
-        ("train_emu4.yaml", -6000.0, "is a train"),
-        ("bogie_trailer_passenger.yaml", -6000.0, "trailer axles"),
-    ],
-)
-def test_curve_refuses_trains_and_braked_trailer_bogies(tmp_path, vehicle, torque, needle):
-    """The curving applies one longitudinal force to every axle of a bogie, and runs one bogie."""
+def test_curve_refuses_a_bogie_with_driven_and_trailer_axles(tmp_path):
+    """The curving applies one longitudinal force to every axle of a bogie: a bogie whose axles are
+    partly driven cannot be braked in a curve (the error names the bogie)."""
+    veh = (ROOT / "configs/vehicles/bogie_motor_passenger.yaml").read_text()
+    first = veh.index("    drivetrain:")
+    mixed = tmp_path / "mixed.yaml"
+    mixed.write_text(veh[:first] + veh[veh.index("\n", first) + 1 :].replace("name: bogie_motor", "name: mixed", 1))
     text = BOGIE.read_text().replace("../configs", str(ROOT / "configs"))
-    text = text.replace("bogie_motor_passenger.yaml", vehicle).replace("-6000.0", str(torque))
     bad = tmp_path / "bad.yaml"
-    bad.write_text(text)
-    with pytest.raises(ConfigError, match=needle):
+    bad.write_text(text.replace(str(ROOT / "configs/vehicles/bogie_motor_passenger.yaml"), str(mixed)))
+    with pytest.raises(ConfigError, match="driven and trailer axles"):
         ScenarioModels.build(load_scenario(bad))
 
 
 def test_trailer_bogie_rolls_free_in_a_curve(tmp_path):
-    """Without torque a trailer bogie curves: its axles roll free (Σ f_x r = 0 to the solver's residual,
-    1e-6 of the largest f_x in metres), the leading wheelset nearer the flange than the trailing."""
+    """A trailer bogie under a braked operating point curves rolling free, as its axles run in the
+    pass: Σ f_x r = 0 on each wheelset (to the solver's residual, 1e-6 of the largest f_x in metres),
+    the leading wheelset nearer the flange than the trailing."""
     text = BOGIE.read_text().replace("../configs", str(ROOT / "configs"))
-    text = text.replace("bogie_motor_passenger.yaml", "bogie_trailer_passenger.yaml").replace("-6000.0", "0.0")
     p = tmp_path / "trailer.yaml"
-    p.write_text(text)
+    p.write_text(text.replace("bogie_motor_passenger.yaml", "bogie_trailer_passenger.yaml"))
     m = ScenarioModels.build(load_scenario(p, ["pass.rigid_wheelset=true"]))
     lead, trail = m.curve_setups()
-    for setup in (lead, trail):  # free rolling: the contacts' longitudinal forces carry no torque
+    for setup in (lead, trail):
         torque = sum(c.fx_n * c.rolling_radius_m for c in setup.wheelset.contacts)
         assert abs(torque) < 1e-6 * max(abs(c.fx_n) for c in setup.wheelset.contacts)
     assert lead.contacts[0].gamma_rad > trail.contacts[0].gamma_rad
+
+
+def test_train_bogies_curve_each_on_its_own(tmp_path):
+    """A train in the curve: every bogie window's wheelsets take the curving of their own bogie — the
+    motor bogies braked (Σ f_x r = −6 kN·m per axle, the solver's residual 1e-6), the trailer bogies
+    rolling free (Σ f_x r = 0) — and the summary lists all 16 wheelsets."""
+    text = BOGIE.read_text().replace("../configs", str(ROOT / "configs"))
+    p = tmp_path / "train.yaml"
+    p.write_text(text.replace("bogie_motor_passenger.yaml", "train_emu4.yaml"))
+    m = ScenarioModels.build(load_scenario(p, ["pass.rigid_wheelset=true"]))
+    cs, _ = m.pass_system()
+    assert cs.kind == "train" and len(cs.windows) == 2  # the motor and the trailer bogie
+    for win in cs.windows:
+        bogie_name = win.system.systems[0].vehicle.name.split(".")[0]
+        setups = m.curve_setups(None, next(b for b, _ in m.consist.bogie_positions() if b.name == bogie_name))
+        driven = bogie_name.startswith("bogie_motor")
+        for s, setup in zip(win.system.systems, setups):
+            assert s.contact.consts[0, col.XI0] == setup.contacts[0].xi
+            torque = sum(c.fx_n * c.rolling_radius_m for c in setup.wheelset.contacts)
+            assert torque == pytest.approx(-6000.0 if driven else 0.0, abs=6e-3)
+    assert len(m.curve_summary()["pass_wheelsets"]) == 16

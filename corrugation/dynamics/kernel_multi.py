@@ -94,13 +94,14 @@ def _track_loads(F, cg, sg, fz, fy, rotated=True):
 
 
 @njit(inline="always", **FAST)
-def _turn(F, out, dg, w):
-    """out ← wheelset w's contact forces F (f_x, f_t, N per contact) with each contact's (f_t, N)
-    turned by the geometry's Δγ = dg[p] (``contact_law.rotate_by``)."""
+def _turn(F, law, dg, w):
+    """Wheelset w's contact forces F (f_x, f_t, N per contact) turned in place by each contact's Δγ =
+    dg[p] (``contact_law.rotate_by``); the law's own (f_x, f_t, N) kept in ``law``."""
     for c in range(2):
         p = 2 * w + c
-        out[3 * p] = F[3 * p]
-        out[3 * p + 1], out[3 * p + 2] = _rotate_by(F[3 * p + 1], F[3 * p + 2], dg[p])
+        for a in range(3):
+            law[3 * p + a] = F[3 * p + a]
+        F[3 * p + 1], F[3 * p + 2] = _rotate_by(law[3 * p + 1], law[3 * p + 2], dg[p])
 
 
 @njit(**FAST)
@@ -258,7 +259,7 @@ def _make_run(rotated: bool):
         gphi = np.zeros(nc)
         gdg = np.zeros(nc)
         ty2s = np.zeros(nc)  # the rail's lateral displacement's free part per contact (for Δy)
-        Fr = np.empty(nf)  # the law's forces turned by the geometry (rotated build)
+        Fr = np.zeros(nf)  # the law's forces before the geometry's turn (rotated build: Ft is turned)
         Frt = np.empty(nf)
         projz = np.empty(nc)
         projy = np.empty(nc)
@@ -476,9 +477,6 @@ def _make_run(rotated: bool):
             for j in range(nf):
                 Fn[j] = Fp[j]
             converged = False
-            Fl = FL if rotated else F  # the creep lag's previous forces: the law's (``MultiState``)
-            Fa = Fr if rotated else Ft  # the forces the law applies: turned by the geometry
-            Fat = Frt if rotated else Ftmp
             for it in range(40):
                 for w in range(W):
                     for r in range(8):
@@ -489,12 +487,14 @@ def _make_run(rotated: bool):
                 scale = 1.0
                 err = 0.0
                 for w in range(W):
-                    _contact_law(y, Fl, fss, consts, h, V, fit, xf, uf, Ft, aux, xf_new, w)
-                    if rotated:
+                    if rotated:  # the lag's previous forces are the law's (``MultiState.FL``); Ft turned
+                        _contact_law(y, FL, fss, consts, h, V, fit, xf, uf, Ft, aux, xf_new, w)
                         _turn(Ft, Fr, gdg, w)
+                    else:
+                        _contact_law(y, F, fss, consts, h, V, fit, xf, uf, Ft, aux, xf_new, w)
                 for j in range(nf):
-                    scale = max(scale, abs(Fa[j]))
-                    err = max(err, abs(Fn[j] - Fa[j]))
+                    scale = max(scale, abs(Ft[j]))
+                    err = max(err, abs(Fn[j] - Ft[j]))
                 n_iter[0] += 1
                 if err <= 1e-7 * scale:
                     converged = True
@@ -508,14 +508,16 @@ def _make_run(rotated: bool):
                             dF = 1e-7 * max(abs(Fn[o6 + j]), 1.0)
                             for r in range(8):
                                 ysave[8 * w + r] = y[8 * w + r] + Sblk[w, r, j] * dF
-                            _contact_law(ysave, Fl, fss, consts, h, V, fit, xf, uf, Ftmp, auxt, xf_tmp, w)
                             if rotated:
+                                _contact_law(ysave, FL, fss, consts, h, V, fit, xf, uf, Ftmp, auxt, xf_tmp, w)
                                 _turn(Ftmp, Frt, gdg, w)
+                            else:
+                                _contact_law(ysave, F, fss, consts, h, V, fit, xf, uf, Ftmp, auxt, xf_tmp, w)
                             for r in range(6):
-                                Jf[r, j] = (1.0 if r == j else 0.0) - (Fat[o6 + r] - Fa[o6 + r]) / dF
+                                Jf[r, j] = (1.0 if r == j else 0.0) - (Ftmp[o6 + r] - Ft[o6 + r]) / dF
                         _invert(Jf, piv, col, dxv, Ji[w])
                     for r in range(6):
-                        res[r] = Fa[o6 + r] - Fn[o6 + r]
+                        res[r] = Ft[o6 + r] - Fn[o6 + r]
                     for r in range(6):
                         acc = 0.0
                         for j in range(6):
@@ -542,7 +544,7 @@ def _make_run(rotated: bool):
                 fss[j] = aux[j]
             if rotated:  # the law's forces (the lag's state) and each contact's Δy at the step's end
                 for j in range(nf):
-                    FL[j] = Ft[j]
+                    FL[j] = Fr[j]
                 for w in range(W):
                     for c in range(2):
                         p = 2 * w + c
@@ -559,7 +561,10 @@ def _make_run(rotated: bool):
                         dy[p] = cgp[p] * ut - sgp[p] * un - ry - dy0[p]
             for p in range(nc):
                 if consts[p, TRANSIENT] > 0.5:
-                    uf[p, 0] = Ft[3 * p + 2]
+                    if rotated:
+                        uf[p, 0] = Fr[3 * p + 2]  # the law's N, before the geometry's turn
+                    else:
+                        uf[p, 0] = Ft[3 * p + 2]
                     for j in range(1, N_FILTERED):
                         uf[p, j] = y[4 * p + j]
                     for j in range(N_FILTERED):
@@ -633,7 +638,8 @@ def _make_run(rotated: bool):
                         o_creep[ns, p, 1] = y[4 * p + 2]
                         o_creep[ns, p, 2] = y[4 * p + 3]
                         o_rough[ns, p] = rz[p]
-                        o_dy[ns, p] = dy[p] if rotated else 0.0
+                        if rotated:
+                            o_dy[ns, p] = dy[p]
                         for a in range(3):
                             o_uw[ns, p, a] = o_w[ns, w, OUT_W * c + a]
                         o_ur[ns, p, 0] = 0.0

@@ -148,7 +148,7 @@ class ScenarioModels:
         setups = self.curve_setups(operating)
         if setups is None:
             return None
-        return setups[1] if self.scenario.schema.curve.wheelset == "trailing" and self.consist is None else setups[0]
+        return setups[1] if self.scenario.schema.curve.wheelset == "trailing" else setups[0]
 
     def curve_setups(self, operating: OperatingParams | None = None, bogie=None):
         """Every wheelset's :class:`~.curve_setup.CurveSetup` of the curving at ``operating`` (cached;

@@ -32,7 +32,7 @@ import numpy as np
 
 from ..dynamics.assembly import CoupledSystem
 from ..dynamics.params import OperatingParams
-from ..errors import ConfigError
+from ..errors import ConfigError, IntegrationError
 from ..fileio import atomic_write
 from ..growth.spectra import band_levels
 from ..growth.update import WearContribution, update_roughness, wear_increment
@@ -235,8 +235,13 @@ def _run(sc, out, ck_path, ck, shash, ident, t_start, progress, record) -> Growt
             ).result
 
         t0 = time.perf_counter()
-        with ThreadPoolExecutor(max_workers=min(len(traffic), 2)) as pool:
-            results = list(pool.map(one, systems, save_to))
+        try:
+            with ThreadPoolExecutor(max_workers=min(len(traffic), 2)) as pool:
+                results = list(pool.map(one, systems, save_to))
+        except IntegrationError as exc:
+            if k == 0:
+                raise
+            raise IntegrationError(_grown_too_far(exc, k, updates, rough, inside, passes_hist[-1], sc)) from None
         wall_pass += time.perf_counter() - t0
         _warn_loss_of_contact(k, results)
         contrib = [
@@ -275,6 +280,23 @@ def _run(sc, out, ck_path, ck, shash, ident, t_start, progress, record) -> Growt
     )
     summary, rows = write_growth_outputs(sc, su, history, shash, out)
     return GrowthResult(summary, rows, out, history)
+
+
+def _grown_too_far(exc, k: int, updates: int, rough, inside, axle_passes: float, sc) -> str:
+    """The message of a pass that fails in update k + 1 > 1: the roughness the previous updates grew
+    (rms and peak to peak over the run segment, per rail) and the remedy."""
+    v = rough.values_m[:, inside]
+    rms = np.sqrt(np.mean(v**2, axis=1)) * 1e6
+    ptp = np.ptp(v, axis=1) * 1e3
+    worst = int(np.argmax(rms))
+    rail = ("left", "right")[worst]
+    per = sc.schema.growth.passes_per_update if not sc.schema.growth.traffic else "the traffic's passes_per_update"
+    return (
+        f"update {k + 1} of {updates}: {exc} The roughness grown over the {k} update(s) before ({axle_passes:.3g} "
+        f"axle passages) is {rms[worst]:.1f} µm rms, {ptp[worst]:.2f} mm peak to peak on the {rail} rail: the "
+        f"growth has left the small-amplitude regime within one update; run with fewer passages per update "
+        f"(growth.passes_per_update = {per}) and more updates"
+    )
 
 
 def wheelset_wear_rows(results, traffic, segment) -> list[dict] | None:

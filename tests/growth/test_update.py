@@ -255,3 +255,27 @@ def test_status_without_growth_rates():
     assert _status(one, np.full((2, 3), np.nan)) == NO_GROWTH_RATES
     two = GrowthHistory(rough, inside, np.array([0.0, 1e4]), np.zeros((2, 2, 3)), 0.0, 0.0, 1)
     assert _status(two, np.zeros((2, 3))) == COMPLETE
+
+
+def test_a_pass_failing_after_the_first_update_names_the_grown_roughness(tmp_path, monkeypatch, capsys):
+    """A pass that stops in update 2 (here made to, as the kernel does when the roughness of update 1
+    has grown beyond the small-amplitude regime) is a one-line error, exit 2, naming the update,
+    the grown roughness and the remedy; the checkpoint of update 1 stays."""
+    from corrugation.errors import IntegrationError
+
+    real = gs.run_scenario_pass
+    calls = {"n": 0}
+
+    def second_fails(*a, **k):
+        calls["n"] += 1
+        if calls["n"] == 2:
+            raise IntegrationError("pass stopped at t = 0.01 s: the implicit contact solution did not converge.")
+        return real(*a, **k)
+
+    monkeypatch.setattr(gs, "run_scenario_pass", second_fails)
+    out = tmp_path / "r"
+    code = main(["run", TINY, "--out", str(out), "--no-record", "--quiet"] + [f"--set={s}" for s in FAST])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1, err
+    assert "update 2 of 2" in err[0] and "µm rms" in err[0] and "growth.passes_per_update" in err[0]
+    assert (out / "checkpoint.npz").exists()

@@ -191,9 +191,11 @@ def _make_run(rotated: bool):
 
     The geometry is explicit in the step: its shifts use Δy extrapolated to the step's end from the
     last two steps (2 Δy_n − Δy_{n−1}, second order like the journal forces' hold), the forces stay
-    implicit. Δy varies at the wheelset's lateral dynamics and the shifts' stiffnesses (≲ 10⁷ N/m,
-    creep coefficient × dr/dy / r, N dγ/dy) are two orders below the Hertz contact's, which stays
-    implicit (``docs/theory/pass.md`` §1.3)."""
+    implicit. Δy varies at the wheelset's lateral dynamics, and the shifts' stiffnesses (creep
+    coefficient × ∂ξ/∂y, N dγ/dy) stay well below the Hertz contact's, which is implicit: a curve's
+    rates follow only where |dγ/dy| ≤ 500 rad/m (``study.curve_setup.MAX_TURN_RAD`` over its ±0.1 mm
+    stencil), N dγ/dy ≤ 5e7 N/m at 100 kN; the kernel test runs 2.4e7 N/m stably at second order
+    (``docs/theory/pass.md`` §1.3)."""
 
     @njit(**FAST)
     def _run(

@@ -40,6 +40,7 @@ __all__ = [
     "rail_normal",
     "rail_tangent",
     "spin_about_normal",
+    "global_lateral",
     "rotate_wheelset",
     "to_global",
 ]
@@ -69,6 +70,12 @@ def rail_normal(gamma: float, w_y, w_z):
 def rail_tangent(gamma: float, v_y, v_z):
     """The rail's velocity along e_t [m/s] from its lateral v_y and vertical v_z [m/s]."""
     return v_y * math.cos(gamma) + v_z * math.sin(gamma)
+
+
+def global_lateral(gamma: float, u_t, u_n):
+    """The global lateral component e_y·u of a vector with contact-frame components (u_t, u_n) (the
+    x component does not enter): cos γ u_t − sin γ u_n (floats, arrays or casadi expressions)."""
+    return math.cos(gamma) * u_t - math.sin(gamma) * u_n
 
 
 def spin_about_normal(gamma: float, spin_rate, yaw_rate):

@@ -68,7 +68,7 @@ FrameArrays = namedtuple("FrameArrays", "Ef P1f P2f Btf Cf frame_of")
 MultiState = namedtuple("MultiState", "Z Zz Zy F F_prev fss n_iter xf uf Zfr fj fj_prev wj dy dy_prev FL")
 #: Samples: t, x (n,) leading contact position, F, aux (n, 6W), creep, uw, ur (n, 2W, 3),
 #: rough (n, 2W), Z (n, W, m), w (n, W, n_out), fj (n, W, 6) journal forces from the frames, dy (n, 2W)
-#: [m] the contacts' Δy (0 unless the geometry follows, ``contact_law.DXI_DY``…).
+#: [m] the contacts' Δy (formed by the rotated build; 0 in the vertical-normal pass).
 MultiSamples = namedtuple("MultiSamples", "t x F aux creep uw ur rough Z w fj dy")
 
 OUT_W = 6

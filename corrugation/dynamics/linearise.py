@@ -37,7 +37,7 @@ import numpy as np
 import scipy.linalg as sla
 
 from .assembly import N_OUT_PER_CONTACT, CoupledSystem
-from .contact_frame import rail_normal, rail_tangent, spin_about_normal, track_loads
+from .contact_frame import global_lateral, rail_normal, rail_tangent, spin_about_normal, track_loads
 from .contact_law import ETA0C, FIT, FIT_OF_INPUT, GAMMA, N_FILTERED, N_POLES, PHI0, TAU_UNIT, TRANSIENT, XI0, laws_for
 from .reference import n_filter_states
 from .run import filter_inputs, steady_loads
@@ -135,7 +135,7 @@ def _rhs_expr(system: CoupledSystem, x_m: float, roughness_at_x, u, op: Operatin
         k = cp.consts[c]
         g = float(k[GAMMA])
         # the geometry following the lateral motion (``contact_law.geometry_shift``), as the reference
-        dy = math.cos(g) * yw[b + 1] - math.sin(g) * yw[b + 2] - ca.dot(ca.DM(sy[c]), ey) - op.dy0[c]
+        dy = global_lateral(g, yw[b + 1], yw[b + 2]) - ca.dot(ca.DM(sy[c]), ey) - op.dy0[c]
         dxi, dphi, dg = CA.geometry_shift(k, dy)
         turn.append(dg)
         q = CA.contact_quantities(

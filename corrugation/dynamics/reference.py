@@ -21,8 +21,8 @@ from scipy.integrate import solve_ivp
 
 from ..errors import ModelError
 from ..roughness_profile import RoughnessProfile
-from .assembly import CoupledSystem
-from .contact_frame import rail_normal, rail_tangent, track_loads
+from .assembly import N_OUT_PER_CONTACT, CoupledSystem
+from .contact_frame import global_lateral, rail_normal, rail_tangent, track_loads
 from .contact_law import (
     FIT,
     FIT_OF_INPUT,
@@ -116,7 +116,11 @@ class ReferenceODE:
         # the geometry following the lateral motion (``contact_law.geometry_shift``), continuous in time
         dg = np.zeros(2)
         for c in range(2):
-            dy = np.cos(g[c]) * yw[6 * c + 1] - np.sin(g[c]) * yw[6 * c + 2] - sy[c] @ ey - self.dy0[c]
+            dy = (
+                global_lateral(g[c], yw[N_OUT_PER_CONTACT * c + 1], yw[N_OUT_PER_CONTACT * c + 2])
+                - sy[c] @ ey
+                - self.dy0[c]
+            )
             dxi, dphi, dg[c] = geometry_shift(cp.consts[c], dy)
             q[c, 1] += dxi
             q[c, 3] += dphi

@@ -80,7 +80,8 @@ class PassResult:
     wear_depth_m: np.ndarray  # (n_c, n_s) wear depth per pass (positive = removed)
     wall_time_s: float = 0.0
     #: (n_t, n_c) Δy [m]: the wheel's contact point across its rail from the steady state, what the
-    #: contact geometry follows (0 when it is frozen; None from results written before it existed)
+    #: contact geometry follows (formed whenever a frame is tilted or a rate is set, a diagnostic
+    #: of a frozen geometry too; 0 in the vertical-normal pass; None from results written before it existed)
     lateral_shift_m: np.ndarray | None = None
 
     @property

@@ -30,7 +30,7 @@ from scipy.optimize import fsolve
 
 from ..errors import IntegrationError
 from .assembly import N_OUT_PER_CONTACT, CoupledSystem, axle_torque_nm
-from .contact_frame import rail_normal, rotation, spin_about_normal, track_loads
+from .contact_frame import global_lateral, rail_normal, rotation, spin_about_normal, track_loads
 from .contact_law import ETA0C, FX_MODE, FX_SET, GAB_UNIT, GAMMA, HERTZ_C, MU, PHI0, XI0, contact_forces
 from .contact_law import contact_quantities as _quantities
 
@@ -65,11 +65,13 @@ def lateral_offset(system, ss, eta: np.ndarray, x: float) -> np.ndarray:
     [m]: the reference of the geometry's Δy (``contact_law.geometry_shift``)."""
     _, sy = track_shapes(system, x)
     yw = system.wheelset.C @ ss.X
-    out = np.empty(2)
-    for c, g in enumerate(system.contact.consts[:, GAMMA]):
-        u_t, u_n = yw[6 * c + 1], yw[6 * c + 2]
-        out[c] = np.cos(g) * u_t - np.sin(g) * u_n - sy[c] @ eta
-    return out
+    b = N_OUT_PER_CONTACT
+    return np.array(
+        [
+            global_lateral(float(g), yw[b * c + 1], yw[b * c + 2]) - sy[c] @ eta
+            for c, g in enumerate(system.contact.consts[:, GAMMA])
+        ]
+    )
 
 
 def contact_quantities(system: CoupledSystem, yw, rail_n, rail_vt, rough, eta0=0.0) -> np.ndarray:

@@ -99,16 +99,24 @@ class GeometryRates:
         return abs(self.turn_rad) <= MAX_TURN_RAD
 
 
-def geometry_rates(geometry, ws, contact: ContactState, radius_m: float, r0: float, step_m: float = RATE_STEP_M):
+def geometry_rates(
+    geometry,
+    ws,
+    contact: ContactState,
+    radius_m: float,
+    r0: float,
+    step_m: float = RATE_STEP_M,
+    yaw_rate_spin: bool = True,
+):
     """:class:`GeometryRates` of ``contact`` (of wheelset state ``ws``) by central differences over
     y ± ``step_m`` of the profile contact *at the side's load* (module docstring): at each y the
     approach is solved so that the side's contacts carry what they carry in the curving (a fixed
     approach would measure the penetration's change with y, which the pass's contact frame already
-    has). ``r0`` the nominal rolling radius [m]."""
+    has). ``r0`` the nominal rolling radius [m]; ``yaw_rate_spin``: the curving's spin counts the curve's
+    yaw rate (−cos γ / R, ``solve_curving``'s option of that name)."""
     sg = 1.0 if contact.side == "high" else -1.0
     side = 0 if contact.side == "high" else 1
     load = sum(c.normal_force_n for c in ws.side(contact.side))
-    with_r = abs(contact.phi_1_m + math.sin(contact.gamma_rad) / contact.rolling_radius_m) > 1e-12
     vals = []
     for dy in (step_m, -step_m):
         y = ws.y_m + dy
@@ -139,8 +147,7 @@ def geometry_rates(geometry, ws, contact: ContactState, radius_m: float, r0: flo
         g = sg * p.contact_angle_rad
         r = p.rolling_radius_m
         xi = (radius_m + y + sg * p.lateral_m) / radius_m - (1.0 + ws.spin_creepage) * r / r0
-        # the curving's spin carries −cos γ / R when it counts the yaw rate of the curve (``_contacts``)
-        phi = -math.sin(g) / r - (math.cos(g) / radius_m if with_r else 0.0)
+        phi = -math.sin(g) / r - (math.cos(g) / radius_m if yaw_rate_spin else 0.0)
         vals.append((r, g, xi, phi))
     (r1, g1, x1, p1), (r2, g2, x2, p2) = vals
     d = 2.0 * step_m
@@ -359,7 +366,10 @@ def _wheelset_setup(res: CurvingResult, i: int, geometry, radius_m: float, follo
     rates = None
     if follow:
         try:
-            rates = tuple(geometry_rates(geometry, ws, c, radius_m, geometry.nominal_radius_m) for c in picks)
+            spin = res.meta.get("yaw_rate_spin", True)
+            rates = tuple(
+                geometry_rates(geometry, ws, c, radius_m, geometry.nominal_radius_m, yaw_rate_spin=spin) for c in picks
+            )
         except ConfigError as exc:
             raise ConfigError(f"{where}: {exc}") from None
         except CorrugationError as exc:

@@ -148,6 +148,8 @@ class ScenarioModels:
         setups = self.curve_setups(operating)
         if setups is None:
             return None
+        if self.consist is None:
+            return setups[0]
         return setups[1] if self.scenario.schema.curve.wheelset == "trailing" else setups[0]
 
     def curve_setups(self, operating: OperatingParams | None = None, bogie=None):
@@ -182,7 +184,7 @@ class ScenarioModels:
                 curve, self.curve_geometry, veh, self.contact_params, op, str(self.scenario.path),
                 semi_wheelbase_m=half, indices=indices,
             )  # fmt: skip
-            self._curve_cache[key] = got if bogie is not None else (got[0],) * 2
+            self._curve_cache[key] = got
         return self._curve_cache[key]
 
     def curve_pass_loads(self, curve, vehicle: VehicleParams | None = None) -> dict:

@@ -42,7 +42,7 @@ def test_conical_rates_are_the_closed_form():
     ws = res.wheelsets[0]
     for c in ws.contacts:
         sg = 1.0 if c.side == "high" else -1.0
-        g = geometry_rates(geom, ws, c, radius, R0)
+        g = geometry_rates(geom, ws, c, radius, R0, yaw_rate_spin=res.meta["yaw_rate_spin"])
         assert g.rolling_radius == pytest.approx(sg * LAM, rel=1e-9)
         assert g.gamma_rad_m == 0.0 and g.smooth
         assert g.xi_1_m == pytest.approx(1.0 / radius - (1.0 + ws.spin_creepage) * sg * LAM / R0, rel=1e-9)
